@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.22)
+# FindHDF5 needs the C language enabled.
+project(geosph VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GEOSPH_OPENMP "Threads with OpenMP" ON)
+option(GEOSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GEOSPH_WERROR "Treat warnings as errors" OFF)
+option(GEOSPH_TESTS "Build the GoogleTest suite" ON)
+option(GEOSPH_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+if(GEOSPH_OPENMP)
+  find_package(OpenMP REQUIRED COMPONENTS CXX)
+endif()
+
+add_library(geosph_warnings INTERFACE)
+target_compile_options(geosph_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${GEOSPH_WERROR}>:-Werror>)
+if(GEOSPH_SANITIZE)
+  target_compile_options(geosph_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(geosph_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(GEOSPH_NATIVE)
+  target_compile_options(geosph_warnings INTERFACE -march=native)
+endif()
+
+# core: dimension-generic foundations; knows no phase.
+add_library(geosph_core
+  core/config.cpp
+  core/results.cpp
+  core/probes/register.cpp
+  core/io/vtk_writer.cpp
+  core/io/hdf5_writer.cpp)
+target_include_directories(geosph_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(geosph_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(geosph_core PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} geosph_warnings
+  PRIVATE ${VTK_LIBRARIES})
+if(GEOSPH_OPENMP)
+  target_link_libraries(geosph_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
+add_library(geosph_constitutive constitutive/eos/register.cpp)
+target_link_libraries(geosph_constitutive PUBLIC geosph_core)
+
+add_library(geosph_boundaries boundaries/register.cpp)
+target_link_libraries(geosph_boundaries PUBLIC geosph_core)
+
+# Case loading and running, shared by the CLI, the benchmark and the tests.
+add_library(geosph_case apps/case/case_builder.cpp apps/case/register_builtins.cpp apps/case/run_case.cpp)
+target_link_libraries(geosph_case PUBLIC geosph_constitutive geosph_boundaries geosph_core)
+
+add_executable(geosph apps/geosph/main.cpp)
+target_link_libraries(geosph PRIVATE geosph_case)
+set_target_properties(geosph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+if(GEOSPH_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,278 @@
+#include "apps/case/case_builder.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+
+#include "boundaries/crossing_monitor.hpp"
+#include "boundaries/wall_geometry.hpp"
+#include "core/lattice.hpp"
+#include "phases/water/water_config.hpp"
+
+namespace geosph {
+
+int case_dimension(const Config& root) { return root.integer("dimension", 2, Range::closed(2, 3)); }
+
+std::string resolved_text(const Config& root) {
+  std::string out = "# every key with the value used; '# default' marks values not in the file\n";
+  for (const auto& [k, v] : root.resolved()) out += k + ": " + v + "\n";
+  return out;
+}
+
+std::string case_text(const Config& root) {
+  YAML::Emitter e;
+  e << root.node();
+  return std::string(e.c_str()) + "\n";
+}
+
+namespace {
+
+template <int D>
+struct Geometry {
+  std::vector<WallPoint<D>> points;
+  bool segment = false;
+  Vec<2> from = Vec<2>::Zero(), to = Vec<2>::Zero();
+};
+
+template <int D>
+Geometry<D> wall_geometry(const Config& wc, double dx, int layers) {
+  Geometry<D> g;
+  const bool box = wc.has("box"), seg = wc.has("segment");
+  if (box == seg) wc.fail_here("give exactly one geometry: box: {min, max} or segment: {from, to}");
+  if (box) {
+    const Config b = wc.child("box");
+    const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
+    for (int d = 0; d < D; ++d)
+      if (!(hi[d] > lo[d])) b.fail("max", "must be above min on every axis");
+    std::vector<int> open;
+    const char* faces[6] = {"left", "right", "bottom", "top", "front", "back"};
+    std::vector<std::string> allowed;
+    if constexpr (D == 2) allowed = {"left", "right", "bottom", "top"};
+    else allowed = {"left", "right", "front", "back", "bottom", "top"};
+    for (const auto& f : b.words("open")) {
+      if (std::find(allowed.begin(), allowed.end(), f) == allowed.end()) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        b.fail("open", "'" + f + "' is not a face; faces: " + list);
+      }
+      // Face index 2*axis + side; the vertical axis is the last one.
+      int idx = 0;
+      for (int k = 0; k < 6; ++k)
+        if (f == faces[k]) idx = k;
+      int axis = idx / 2, side = idx % 2;
+      if constexpr (D == 3) {
+        if (idx == 2 || idx == 3) axis = 2;   // bottom/top: z
+        if (idx == 4 || idx == 5) axis = 1;   // front/back: y
+        side = (idx == 3 || idx == 5 || idx == 1) ? 1 : 0;
+      }
+      open.push_back(2 * axis + side);
+    }
+    b.done();
+    g.points = box_wall<D>(lo, hi, dx, layers, open);
+  } else {
+    const Config s = wc.child("segment");
+    if constexpr (D != 2) {
+      s.fail_here("segment walls are two-dimensional; use a box in 3D");
+    } else {
+      g.from = s.vec<2>("from");
+      g.to = s.vec<2>("to");
+      if ((g.to - g.from).norm() < dx) s.fail("to", "the segment must be at least one spacing long");
+      s.done();
+      g.points = segment_wall(g.from, g.to, dx, layers);
+      g.segment = true;
+    }
+  }
+  return g;
+}
+
+template <int D>
+void check_name(const Config& c, const std::string& key, const std::string& name) {
+  if (name.empty() || !std::all_of(name.begin(), name.end(), [](unsigned char ch) {
+        return std::isalnum(ch) || ch == '_' || ch == '-';
+      }))
+    c.fail(key, "'" + name + "' must be letters, digits, '_' or '-'");
+}
+
+// Drops fluid particles closer than 0.75 dx to a wall particle: walls carve the fluid blocks.
+template <int D>
+std::vector<bool> carved(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& walls, double dx) {
+  std::vector<bool> drop(fluid.size(), false);
+  if (walls.empty() || fluid.empty()) return drop;
+  std::vector<ParticleSet<D>> tmp(2);
+  for (const auto& x : fluid) tmp[0].push_back(x, Vec<D>::Zero(), 1.0, 1.0);
+  for (const auto& x : walls) tmp[1].push_back(x, Vec<D>::Zero(), 1.0, 1.0);
+  NeighbourSearch<D> ns;
+  ns.rebuild(tmp, 0.75 * dx);
+  for (std::size_t i = 0; i < fluid.size(); ++i)
+    ns.visit(fluid[i], 1, tmp[1].x, [&](std::uint32_t, const Vec<D>&, double) { drop[i] = true; });
+  return drop;
+}
+
+}  // namespace
+
+template <int D>
+std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg) {
+  auto cs = std::make_unique<Case<D>>();
+  auto& sim = cs->sim;
+  auto& world = sim.world;
+  case_dimension(root);
+  cs->name = root.string("name");
+  check_name<D>(root, "name", cs->name);
+  root.string("description", "");
+
+  const Config parts = root.child("particles");
+  const double dx = parts.number("dx", Range::positive());
+  parts.done();
+  world.dx = dx;
+
+  const Config kc = root.child_or_empty("kernel");
+  const std::string kmodel = kc.string("model", "cubic_spline");
+  if (!reg.kernels.contains(kmodel)) kc.fail("model", reg.kernels.unknown_message(kmodel));
+  const double h_over_dx = kc.number("h_over_dx", 1.3, Range::closed(1.0, 3.0));
+  kc.done();
+  world.kernel = reg.kernels.create(kmodel, h_over_dx * dx);
+
+  Vec<D> g = Vec<D>::Zero();
+  g[D - 1] = -9.81;
+  world.gravity = root.vec<D>("gravity", g);
+
+  const Config tc = root.child("time");
+  cs->options.end_time = tc.number("end", Range::positive());
+  sim.control.cfl = tc.number("cfl", 0.2, Range::half_open(0.0, 1.0));
+  sim.control.dt_max = tc.number("dt_max", 1e-2, Range::positive());
+  sim.control.dt_min = tc.number("dt_min", 1e-9, Range::positive());
+  sim.control.sort_interval = tc.integer("sort_interval", 25, Range::closed(1, 1e6));
+  tc.done();
+
+  if (root.has("domain")) {
+    const Config dc = root.child("domain");
+    const Vec<D> lo = dc.vec<D>("min"), hi = dc.vec<D>("max");
+    for (int d = 0; d < D; ++d)
+      if (!(hi[d] > lo[d])) dc.fail("max", "must be above min on every axis");
+    dc.done();
+    sim.control.check_domain = true;
+    sim.control.domain_min.assign(lo.data(), lo.data() + D);
+    sim.control.domain_max.assign(hi.data(), hi.data() + D);
+  }
+
+  const Config oc = root.child_or_empty("output");
+  cs->options.frame_interval = oc.number("frame_interval", cs->options.end_time / 50, Range::positive());
+  cs->options.probe_interval =
+      oc.number("probe_interval", cs->options.frame_interval / 10, Range::positive());
+  cs->options.vtk = oc.boolean("vtk", true);
+  cs->options.hdf5 = oc.boolean("hdf5", true);
+  oc.done();
+
+  // Water: blocks of particles on a lattice of spacing dx.
+  std::unique_ptr<WaterPhase<D>> water;
+  std::vector<Vec<D>> fluid_x, fluid_v;
+  std::vector<double> fluid_top;
+  std::string initial_pressure = "none";
+  double rho0 = 1000.0;
+  Config water_cfg = root.child_or_empty("water");
+  if (root.has("water")) {
+    const std::size_t layer = world.add_layer("water", true);
+    water = make_water_phase<D>(water_cfg, layer, reg.eos);
+    rho0 = water->eos().reference_density();
+    const auto blocks = water_cfg.list("blocks");
+    if (blocks.empty()) water_cfg.fail("blocks", "is required: at least one block {min: [...], max: [...]}");
+    for (const auto& b : blocks) {
+      const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
+      for (int d = 0; d < D; ++d)
+        if (!(hi[d] - lo[d] >= dx)) b.fail("max", "must be at least one spacing above min on every axis");
+      const Vec<D> v = b.vec<D>("velocity", Vec<D>::Zero());
+      b.done();
+      for (const auto& x : lattice_box<D>(lo, hi, dx)) {
+        fluid_x.push_back(x);
+        fluid_v.push_back(v);
+        fluid_top.push_back(hi[D - 1]);
+      }
+    }
+    initial_pressure = water_cfg.choice("initial_pressure", "hydrostatic", {"hydrostatic", "none"});
+    water_cfg.done();
+  }
+
+  // Walls: particles from geometry, behaviour from the wall registry.
+  std::vector<Vec<D>> all_wall_points;
+  std::set<std::string> names{"water"};
+  struct Thin {
+    std::string name;
+    Vec<2> from, to;
+  };
+  std::vector<Thin> thin_walls;
+  for (const auto& wc : root.list("walls")) {
+    const std::string name = wc.string("name");
+    check_name<D>(wc, "name", name);
+    if (!names.insert(name).second) wc.fail("name", "two layers named '" + name + "'");
+    const std::string model = wc.string("model", "dummy");
+    if (!reg.walls.contains(model)) wc.fail("model", reg.walls.unknown_message(model));
+    const int layers = wc.integer("layers", 3, Range::closed(1, 20));
+    const Geometry<D> geo = wall_geometry<D>(wc, dx, layers);
+    const std::size_t l = world.add_layer(name, false);
+    auto& L = world.layers[l];
+    L.add_vector("normal");
+    for (const auto& p : geo.points) {
+      L.push_back(p.x, Vec<D>::Zero(), rho0 * std::pow(dx, D), rho0);
+      L.vector("normal").back() = p.normal;
+      all_wall_points.push_back(p.x);
+    }
+    WallContext<D> ctx{sim, l, water.get(), dx};
+    reg.walls.create(model, wc, ctx);
+    wc.done();
+    if (geo.segment) thin_walls.push_back({name, geo.from, geo.to});
+  }
+
+  if (water) {
+    const auto drop = carved<D>(fluid_x, all_wall_points, dx);
+    auto& L = world.layers[water->layer()];
+    const double mass = rho0 * std::pow(dx, D);
+    const double g_abs = world.gravity.norm();
+    for (std::size_t i = 0; i < fluid_x.size(); ++i) {
+      if (drop[i]) continue;
+      double rho = rho0;
+      if (initial_pressure == "hydrostatic")
+        rho = water->eos().density(rho0 * g_abs * (fluid_top[i] - fluid_x[i][D - 1]));
+      L.push_back(fluid_x[i], fluid_v[i], mass * rho / rho0, rho);
+    }
+    if (L.size() == 0) water_cfg.fail("blocks", "no water particle is left outside the walls");
+    const std::size_t wl = water->layer();
+    sim.components.push_back(std::move(water));
+    if constexpr (D == 2) {
+      for (const auto& t : thin_walls) {
+        auto mon = std::make_unique<CrossingMonitor>(t.name, wl, t.from, t.to);
+        const CrossingMonitor* m = mon.get();
+        cs->counters.push_back({t.name + "_crossings", [m] { return static_cast<double>(m->crossings()); }});
+        sim.components.push_back(std::move(mon));
+      }
+    }
+  }
+
+  std::set<std::string> probe_names;
+  for (const auto& pc : root.list("probes")) {
+    const std::string name = pc.string("name");
+    check_name<D>(pc, "name", name);
+    if (!probe_names.insert(name).second) pc.fail("name", "two probes named '" + name + "'");
+    const std::string model = pc.string("model");
+    if (!reg.probes.contains(model)) pc.fail("model", reg.probes.unknown_message(model));
+    cs->probes.push_back(reg.probes.create(model, pc, world));
+    pc.done();
+  }
+  const std::vector<std::string> pnames(probe_names.begin(), probe_names.end());
+  for (const auto& rc : root.list("results")) {
+    const std::string model = rc.string("model");
+    if (!reg.results.contains(model)) rc.fail("model", reg.results.unknown_message(model));
+    cs->results.push_back(reg.results.create(model, rc, pnames));
+    rc.done();
+  }
+  root.done();
+  if (world.particle_count() == 0) root.fail_here("the case has no particles (add water: blocks)");
+  cs->options.case_name = cs->name;
+  cs->options.case_text = case_text(root);
+  cs->options.resolved_text = resolved_text(root);
+  return cs;
+}
+
+template std::unique_ptr<Case<2>> build_case<2>(const Config&, const Registries<2>&);
+template std::unique_ptr<Case<3>> build_case<3>(const Config&, const Registries<3>&);
+
+}  // namespace geosph

@@ -1,0 +1,39 @@
+// Turns a validated case file into a ready simulation with its probes, results and output plan.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "apps/case/registries.hpp"
+#include "core/runner.hpp"
+
+namespace geosph {
+
+// A reported count a component keeps (e.g. particles that crossed a thin wall).
+struct Counter {
+  std::string name;
+  std::function<double()> value;
+};
+
+template <int D>
+struct Case {
+  std::string name;
+  Simulation<D> sim;
+  std::vector<std::unique_ptr<Probe<D>>> probes;
+  std::vector<std::unique_ptr<Result>> results;
+  std::vector<Counter> counters;
+  RunOptions options;
+};
+
+// 2 or 3, from the case's `dimension` key.
+int case_dimension(const Config& root);
+
+template <int D>
+std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& registries);
+
+// Text of the resolved case: every key and the value used, defaults marked.
+std::string resolved_text(const Config& root);
+std::string case_text(const Config& root);
+
+}  // namespace geosph

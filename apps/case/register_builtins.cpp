@@ -1,0 +1,17 @@
+#include "apps/case/registries.hpp"
+
+namespace geosph {
+
+template <int D>
+void register_builtins(Registries<D>& r) {
+  register_kernels<D>(r.kernels);
+  register_equations_of_state(r.eos);
+  register_walls<D>(r.walls);
+  register_probes<D>(r.probes);
+  register_results(r.results);
+}
+
+template void register_builtins<2>(Registries<2>&);
+template void register_builtins<3>(Registries<3>&);
+
+}  // namespace geosph

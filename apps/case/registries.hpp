@@ -1,0 +1,25 @@
+// Every registry of models a case can name, filled with the built-ins by register_builtins().
+#pragma once
+
+#include "boundaries/wall_model.hpp"
+#include "constitutive/eos/equation_of_state.hpp"
+#include "core/kernel_registry.hpp"
+#include "core/probes/probe.hpp"
+#include "core/results.hpp"
+
+namespace geosph {
+
+template <int D>
+struct Registries {
+  KernelRegistry<D> kernels{"kernel"};
+  EosRegistry eos{"equation of state"};
+  WallRegistry<D> walls{"wall model"};
+  ProbeRegistry<D> probes{"probe"};
+  ResultRegistry results{"result"};
+};
+
+// The one place that lists every built-in family; a new family adds one line here.
+template <int D>
+void register_builtins(Registries<D>& r);
+
+}  // namespace geosph

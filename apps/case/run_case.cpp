@@ -1,0 +1,109 @@
+#include "apps/case/run_case.hpp"
+
+#include <omp.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "apps/case/case_builder.hpp"
+#include "core/io/atomic_file.hpp"
+
+namespace geosph {
+
+namespace {
+
+template <int D>
+const Registries<D>& registries() {
+  static const Registries<D> r = [] {
+    Registries<D> x;
+    register_builtins<D>(x);
+    return x;
+  }();
+  return r;
+}
+
+template <int D>
+CaseOutcome run_dim(const Config& root, const CaseRequest& rq) {
+  auto cs = build_case<D>(root, registries<D>());
+  CaseOutcome out;
+  out.name = cs->name;
+  out.out_dir = rq.out_dir.empty() ? (std::filesystem::path("out") / cs->name).string() : rq.out_dir;
+  cs->options.out_dir = out.out_dir;
+  cs->options.quiet = rq.quiet;
+  std::filesystem::create_directories(out.out_dir);
+  write_text_atomically((std::filesystem::path(out.out_dir) / (cs->name + ".resolved.yaml")).string(),
+                        cs->options.resolved_text);
+  Runner<D> runner(cs->sim, cs->probes, cs->options);
+  out.report = runner.run();
+  const auto& rep = out.report;
+  JsonObject results;
+  for (std::size_t k = 0; k < rep.series.names.size(); ++k) {
+    const double v = rep.series.values[k].empty() ? NAN : rep.series.values[k].back();
+    out.results[rep.series.names[k]] = v;
+  }
+  for (const auto& r : cs->results) out.results[r->name()] = r->evaluate(rep.series);
+  for (const auto& c : cs->counters) out.results[c.name] = c.value();
+  for (const auto& [k, v] : out.results) results.set(k, v);
+  auto& s = out.summary;
+  s.set("case", cs->name);
+  s.set("dimension", static_cast<double>(D));
+  s.set("particles", static_cast<double>(rep.particles));
+  s.set("steps", static_cast<double>(rep.steps));
+  s.set("end_time", cs->sim.world.t);
+  s.set("wall_seconds", rep.wall_seconds);
+  s.set("particle_steps_per_second",
+        rep.wall_seconds > 0 ? static_cast<double>(rep.particles) * rep.steps / rep.wall_seconds : 0.0);
+  s.set("threads", static_cast<double>(omp_get_max_threads()));
+  s.set("frames", static_cast<double>(rep.frames));
+  s.set("results", results);
+  write_text_atomically((std::filesystem::path(out.out_dir) / "summary.json").string(), s.str() + "\n");
+  return out;
+}
+
+}  // namespace
+
+void check_case(const std::string& file, const std::vector<std::string>& overrides) {
+  const Config root = Config::load_file(file, overrides);
+  if (case_dimension(root) == 2)
+    build_case<2>(root, registries<2>());
+  else
+    build_case<3>(root, registries<3>());
+}
+
+CaseOutcome run_case(const CaseRequest& rq) {
+  if (rq.threads > 0) omp_set_num_threads(rq.threads);
+  const Config root = Config::load_file(rq.file, rq.overrides);
+  return case_dimension(root) == 2 ? run_dim<2>(root, rq) : run_dim<3>(root, rq);
+}
+
+namespace {
+template <class R>
+void describe(std::ostringstream& os, const R& reg) {
+  os << reg.family() << "s:\n";
+  for (const auto& [key, e] : reg.entries()) {
+    os << "  " << key << (e.description.empty() ? "" : "  -- " + e.description) << "\n";
+    for (const auto& p : e.params) {
+      os << "      " << p.name << " [" << p.unit << "]";
+      if (p.required())
+        os << " required";
+      else
+        os << " default " << p.default_value;
+      if (!p.description.empty()) os << "  " << p.description;
+      os << "\n";
+    }
+  }
+}
+}  // namespace
+
+std::string describe_models() {
+  std::ostringstream os;
+  const auto& r = registries<2>();
+  describe(os, r.kernels);
+  describe(os, r.eos);
+  describe(os, r.walls);
+  describe(os, r.probes);
+  describe(os, r.results);
+  return os.str();
+}
+
+}  // namespace geosph

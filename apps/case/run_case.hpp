@@ -1,0 +1,36 @@
+// Loads, builds and runs a case file; writes summary.json. Shared by the CLI, the benchmark and tests.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/io/json.hpp"
+#include "core/runner.hpp"
+
+namespace geosph {
+
+struct CaseRequest {
+  std::string file;
+  std::vector<std::string> overrides;  // --set KEY=VALUE
+  std::string out_dir;                 // empty: out/<case name>
+  bool quiet = false;
+  int threads = 0;  // 0: leave OpenMP's default
+};
+
+struct CaseOutcome {
+  std::string name;
+  std::string out_dir;
+  RunReport report;
+  JsonObject summary;
+  std::map<std::string, double> results;  // probe finals, named results and counters
+};
+
+// Validates only; throws ConfigError with file, line, column and key on bad input.
+void check_case(const std::string& file, const std::vector<std::string>& overrides);
+
+CaseOutcome run_case(const CaseRequest& request);
+
+// Prints every registered model with its parameters.
+std::string describe_models();
+
+}  // namespace geosph

@@ -1,0 +1,99 @@
+// geosph command line: run, check, models.
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "apps/case/run_case.hpp"
+#include "core/config.hpp"
+#include "core/simulation.hpp"
+
+namespace {
+
+int usage(int code) {
+  std::fprintf(code ? stderr : stdout,
+               "usage:\n"
+               "  geosph run CASE.yaml [--out DIR] [--threads N] [--quiet] [--set KEY=VALUE ...]\n"
+               "  geosph check CASE.yaml [--set KEY=VALUE ...]\n"
+               "  geosph models\n");
+  return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return usage(2);
+  const std::string cmd = argv[1];
+  if (cmd == "-h" || cmd == "--help" || cmd == "help") return usage(0);
+  if (cmd == "models") {
+    std::cout << geosph::describe_models();
+    return 0;
+  }
+  if (cmd != "run" && cmd != "check") {
+    std::fprintf(stderr, "geosph: unknown command '%s'\n", cmd.c_str());
+    return usage(2);
+  }
+  geosph::CaseRequest rq;
+  for (int k = 2; k < argc; ++k) {
+    const std::string a = argv[k];
+    auto value = [&](const char* flag) -> std::string {
+      if (k + 1 >= argc) {
+        std::fprintf(stderr, "geosph: %s needs a value\n", flag);
+        std::exit(2);
+      }
+      return argv[++k];
+    };
+    if (a == "--out") {
+      rq.out_dir = value("--out");
+    } else if (a == "--threads") {
+      const std::string v = value("--threads");
+      try {
+        rq.threads = std::stoi(v);
+      } catch (...) {
+        rq.threads = 0;
+      }
+      if (rq.threads < 1) {
+        std::fprintf(stderr, "geosph: --threads expects a whole number >= 1, got '%s'\n", v.c_str());
+        return 2;
+      }
+    } else if (a == "--quiet") {
+      rq.quiet = true;
+    } else if (a == "--set") {
+      rq.overrides.push_back(value("--set"));
+    } else if (a.rfind("--set=", 0) == 0) {
+      rq.overrides.push_back(a.substr(6));
+    } else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "geosph: unknown option '%s'\n", a.c_str());
+      return usage(2);
+    } else if (rq.file.empty()) {
+      rq.file = a;
+    } else {
+      std::fprintf(stderr, "geosph: more than one case file given ('%s')\n", a.c_str());
+      return 2;
+    }
+  }
+  if (rq.file.empty()) {
+    std::fprintf(stderr, "geosph: no case file given\n");
+    return usage(2);
+  }
+  try {
+    if (cmd == "check") {
+      geosph::check_case(rq.file, rq.overrides);
+      std::printf("%s: ok\n", rq.file.c_str());
+      return 0;
+    }
+    const auto out = geosph::run_case(rq);
+    if (!rq.quiet) std::printf("wrote %s\n%s\n", out.out_dir.c_str(), out.summary.str().c_str());
+    return 0;
+  } catch (const geosph::ConfigError& e) {
+    std::fprintf(stderr, "geosph: %s\n", e.what());
+    return 2;
+  } catch (const geosph::SimulationError& e) {
+    std::fprintf(stderr, "geosph: run stopped: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "geosph: error: %s\n", e.what());
+    return 1;
+  }
+}

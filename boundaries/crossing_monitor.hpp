@@ -1,0 +1,53 @@
+// Counts fluid particles whose step crosses a thin wall's centre line: a wall that leaks is a
+// defect to report, not a state to hide.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <string>
+
+#include "core/world.hpp"
+
+namespace geosph {
+
+class CrossingMonitor final : public Component<2> {
+ public:
+  CrossingMonitor(std::string wall, std::size_t fluid_layer, Vec<2> from, Vec<2> to)
+      : wall_(std::move(wall)), fluid_(fluid_layer), a_(from), b_(to) {}
+
+  std::string name() const override { return wall_ + " crossing monitor"; }
+  long crossings() const { return crossings_; }
+  const std::string& wall() const { return wall_; }
+
+  void before_drift(World<2>& w) override {
+    auto& L = w.layers[fluid_];
+    L.add_vector("x_before_step");
+    auto& prev = L.vector("x_before_step");
+    std::copy(L.x.begin(), L.x.end(), prev.begin());
+  }
+
+  void after_drift(World<2>& w) override {
+    const auto& L = w.layers[fluid_];
+    const auto& prev = L.vector("x_before_step");
+    long count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+    for (std::size_t i = 0; i < L.owned(); ++i)
+      if (segments_cross(prev[i], L.x[i], a_, b_)) ++count;
+    crossings_ += count;
+  }
+
+  static bool segments_cross(const Vec<2>& p, const Vec<2>& q, const Vec<2>& a, const Vec<2>& b) {
+    auto cross = [](const Vec<2>& u, const Vec<2>& v) { return u[0] * v[1] - u[1] * v[0]; };
+    const double d1 = cross(b - a, p - a), d2 = cross(b - a, q - a);
+    const double d3 = cross(q - p, a - p), d4 = cross(q - p, b - p);
+    return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0)) && d1 != 0.0 && d2 != 0.0;
+  }
+
+ private:
+  std::string wall_;
+  std::size_t fluid_;
+  Vec<2> a_, b_;
+  long crossings_ = 0;
+};
+
+}  // namespace geosph

@@ -1,0 +1,72 @@
+// Dummy-particle wall (Adami et al. 2012 pressure extrapolation): each wall particle takes the
+// Shepard-weighted pressure of the fluid on its side plus the hydrostatic head over the gap,
+// the density the fluid's equation of state gives for it, and the mass of its fixed volume at
+// that density (a fixed mass would shrink the wall's volume and let the fluid sink into it).
+#pragma once
+
+#include <algorithm>
+#include <vector>
+
+#include "core/fluid_layer.hpp"
+#include "core/pair_loop.hpp"
+#include "core/world.hpp"
+
+namespace geosph {
+
+template <int D>
+class DummyWall final : public Component<D> {
+ public:
+  DummyWall(std::string name, std::size_t wall_layer, const FluidLayer& fluid)
+      : name_(std::move(name)), wall_(wall_layer), fluid_(fluid.layer()), eos_(fluid) {}
+
+  std::string name() const override { return name_; }
+
+  void interact(World<D>& w) override {
+    auto& W = w.layers[wall_];
+    const auto& F = w.layers[fluid_];
+    if (!W.has_scalar("volume")) {
+      W.add_scalar("volume");
+      auto& vol = W.scalar("volume");
+      for (std::size_t i = 0; i < W.size(); ++i) vol[i] = W.m[i] / W.rho[i];
+    }
+    Extrapolate ex{W, W.vector("normal"), W.scalar("volume"), w.gravity, eos_};
+    std::vector<Source<D>> src{{fluid_, &F, 0}};
+    run_interaction<D>(w.neighbours, wall_, W, src, w.kernel, ex);
+  }
+
+ private:
+  struct Extrapolate {
+    struct Acc {
+      double w = 0.0, pw = 0.0;
+      Vec<D> rho_x = Vec<D>::Zero();
+    };
+    ParticleSet<D>& wall;
+    const std::vector<Vec<D>>& normal;
+    const std::vector<double>& volume;
+    Vec<D> gravity;
+    const FluidLayer& eos;
+
+    Acc initialize(std::size_t) const { return {}; }
+    void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j, const Pair<D>& pr) const {
+      // A wall layer facing one side ignores the fluid behind it (thin walls, sheet piles).
+      if (normal[i].dot(pr.xij) > 0.0) return;
+      const auto& f = *s.set;
+      acc.w += pr.w;
+      acc.pw += f.p[j] * pr.w;
+      acc.rho_x += f.rho[j] * pr.w * pr.xij;  // x_wall - x_fluid
+    }
+    void update(std::size_t i, const Acc& acc) const {
+      double p = 0.0;
+      if (acc.w > 0.0) p = std::max(0.0, (acc.pw + gravity.dot(acc.rho_x)) / acc.w);
+      wall.p[i] = p;
+      wall.rho[i] = eos.density_for_pressure(p);
+      wall.m[i] = wall.rho[i] * volume[i];
+    }
+  };
+
+  std::string name_;
+  std::size_t wall_, fluid_;
+  const FluidLayer& eos_;
+};
+
+}  // namespace geosph

@@ -1,0 +1,42 @@
+#include "boundaries/dummy_wall.hpp"
+#include "boundaries/wall_model.hpp"
+
+namespace geosph {
+
+namespace {
+template <int D>
+RepulsiveWall repulsive_from(const Config& c, const WallContext<D>& ctx) {
+  const double strength = c.number("strength", Range::positive());
+  const double cutoff = c.number("cutoff", ctx.dx, Range::positive());
+  return {ctx.layer, strength, cutoff};
+}
+}  // namespace
+
+template <int D>
+void register_walls(WallRegistry<D>& r) {
+  r.add("dummy", [](const Config& c, WallContext<D>& ctx) {
+    if (!ctx.fluid) c.fail_here("a dummy wall needs a fluid layer to take its pressure from");
+    ctx.sim.components.push_back(std::make_unique<DummyWall<D>>(c.string("name"), ctx.layer, *ctx.fluid));
+    ctx.fluid->add_dummy_wall(ctx.layer);
+    if (c.has("repulsive")) {
+      const Config rc = c.child("repulsive");
+      ctx.fluid->add_repulsive_wall(repulsive_from(rc, ctx));
+      rc.done();
+    }
+  }, {{"layers", "-", 3, 1, 20, "rows of wall particles"},
+      {"repulsive.strength", "m^2/s^2", 0.0, 0.0, 1e300, "optional Monaghan force on top (D ~ g H)"},
+      {"repulsive.cutoff", "m", 0.0, 0.0, 1e300, "r0 of that force (default dx)"}},
+        "dummy particles carrying the extrapolated fluid pressure (Adami et al. 2012)");
+  r.add("repulsive", [](const Config& c, WallContext<D>& ctx) {
+    if (!ctx.fluid) c.fail_here("a repulsive wall needs a fluid layer to act on");
+    ctx.fluid->add_repulsive_wall(repulsive_from(c, ctx));
+  }, {{"layers", "-", 3, 1, 20, "rows of wall particles"},
+      {"strength", "m^2/s^2", NAN, 0.0, 1e300, "D of the Lennard-Jones force, of the order of g H"},
+      {"cutoff", "m", 0.0, 0.0, 1e300, "r0, the force acts inside it (default dx)"}},
+        "Monaghan (1994) repulsive particles, f = D[(r0/r)^12 - (r0/r)^4] x / r^2");
+}
+
+template void register_walls<2>(WallRegistry<2>&);
+template void register_walls<3>(WallRegistry<3>&);
+
+}  // namespace geosph

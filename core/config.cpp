@@ -1,0 +1,385 @@
+#include "core/config.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/suggest.hpp"
+
+namespace geosph {
+
+namespace {
+std::string fmt(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+std::string scalar_text(const YAML::Node& n) {
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a mapping";
+  return "nothing";
+}
+}  // namespace
+
+bool Range::contains(double v) const {
+  if (std::isnan(v)) return false;
+  if (min_open ? v <= min : v < min) return false;
+  if (max_open ? v >= max : v > max) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  const bool lo = min > -1e307, hi = max < 1e307;
+  if (lo && hi)
+    return "in " + std::string(min_open ? "(" : "[") + fmt(min) + ", " + fmt(max) +
+           (max_open ? ")" : "]");
+  if (lo) return std::string(min_open ? "> " : ">= ") + fmt(min);
+  if (hi) return std::string(max_open ? "< " : "<= ") + fmt(max);
+  return "a number";
+}
+
+Config::Config(YAML::Node node, std::string path, std::shared_ptr<const ConfigOrigin> origin)
+    : node_(std::move(node)),
+      path_(std::move(path)),
+      origin_(std::move(origin)),
+      used_(std::make_shared<std::set<std::string>>()),
+      resolved_(std::make_shared<std::map<std::string, std::string>>()) {}
+
+void Config::record(const std::string& key, const std::string& value, bool is_default) const {
+  (*resolved_)[dotted(key)] = is_default ? value + "  # default" : value;
+}
+
+Config Config::load_string(const std::string& text, const std::string& name) {
+  auto origin = std::make_shared<ConfigOrigin>();
+  origin->file = name;
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ":" +
+                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap())
+    throw ConfigError(name + ":1:1: a case file must be a mapping of keys (name:, water:, ...)");
+  return Config(root, "", origin);
+}
+
+Config Config::load_file(const std::string& file, const std::vector<std::string>& overrides) {
+  std::ifstream in(file);
+  if (!in) throw ConfigError(file + ": cannot open the case file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  Config c = load_string(ss.str(), file);
+  auto origin = std::make_shared<ConfigOrigin>(*c.origin_);
+  for (const std::string& ov : overrides) {
+    const auto eq = ov.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw ConfigError("--set " + ov + ": expected KEY=VALUE, e.g. particles.dx=0.005");
+    const std::string key = ov.substr(0, eq), value = ov.substr(eq + 1);
+    YAML::Node parsed;
+    try {
+      parsed = YAML::Load(value);
+    } catch (const YAML::Exception& e) {
+      throw ConfigError("--set " + ov + ": value is not valid YAML: " + e.msg);
+    }
+    // Walk the dotted path, creating mappings as needed; numeric parts index lists.
+    std::vector<std::string> parts;
+    std::stringstream ks(key);
+    for (std::string part; std::getline(ks, part, '.');) parts.push_back(part);
+    std::vector<YAML::Node> chain{c.node_};
+    for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+      YAML::Node cur = chain.back();
+      YAML::Node next;
+      if (cur.IsSequence()) {
+        std::size_t idx = 0;
+        try {
+          idx = std::stoul(parts[k]);
+        } catch (...) {
+          throw ConfigError("--set " + ov + ": '" + parts[k] + "' must be a list index");
+        }
+        if (idx >= cur.size()) throw ConfigError("--set " + ov + ": list index out of range");
+        next = cur[idx];
+      } else {
+        next = cur[parts[k]];
+        if (!next.IsDefined() || next.IsNull()) {
+          cur[parts[k]] = YAML::Node(YAML::NodeType::Map);
+          next = cur[parts[k]];
+        }
+      }
+      chain.push_back(next);
+    }
+    YAML::Node last = chain.back();
+    if (last.IsSequence()) {
+      std::size_t idx = 0;
+      try {
+        idx = std::stoul(parts.back());
+      } catch (...) {
+        throw ConfigError("--set " + ov + ": '" + parts.back() + "' must be a list index");
+      }
+      if (idx >= last.size()) throw ConfigError("--set " + ov + ": list index out of range");
+      last[idx] = parsed;
+    } else if (last.IsMap() || last.IsNull()) {
+      last[parts.back()] = parsed;
+    } else {
+      throw ConfigError("--set " + ov + ": '" + key + "' goes inside a value that is not a mapping");
+    }
+    origin->overridden.insert(key);
+  }
+  return Config(c.node_, "", origin);
+}
+
+std::string Config::locate(const YAML::Mark& m, const std::string& dotted_key) const {
+  if (origin_->overridden.count(dotted_key)) return "--set " + dotted_key;
+  if (m.line < 0) return origin_->file;
+  return origin_->file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+
+std::string Config::where(const std::string& key) const {
+  YAML::Node n = get(key);
+  const YAML::Mark m = n.IsDefined() ? n.Mark() : node_.Mark();
+  return locate(m, dotted(key));
+}
+
+void Config::fail(const std::string& key, const std::string& what) const {
+  throw ConfigError(where(key) + ": key '" + dotted(key) + "': " + what);
+}
+
+void Config::fail_here(const std::string& what) const {
+  throw ConfigError(locate(node_.Mark(), path_) + ": " +
+                    (path_.empty() ? std::string() : "key '" + path_ + "': ") + what);
+}
+
+YAML::Node Config::get(const std::string& key) const {
+  if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  for (auto it = node_.begin(); it != node_.end(); ++it)
+    if (it->first.Scalar() == key) return it->second;
+  return YAML::Node(YAML::NodeType::Undefined);
+}
+
+bool Config::has(const std::string& key) const {
+  YAML::Node n = get(key);
+  return n.IsDefined() && !n.IsNull();
+}
+
+double Config::number(const std::string& key, Range range) const {
+  mark_used(key);
+  YAML::Node n = get(key);
+  if (!n.IsDefined() || n.IsNull()) fail(key, "is required (expected a number " + range.describe() + ")");
+  if (!n.IsScalar()) fail(key, "expected a number, got " + scalar_text(n));
+  double v = 0.0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(key, "expected a number, got " + scalar_text(n));
+  }
+  if (!std::isfinite(v)) fail(key, "expected a finite number, got " + scalar_text(n));
+  if (!range.contains(v)) fail(key, "expected a number " + range.describe() + ", got " + fmt(v));
+  record(key, n.Scalar(), false);
+  return v;
+}
+
+double Config::number(const std::string& key, double fallback, Range range) const {
+  mark_used(key);
+  if (has(key)) return number(key, range);
+  record(key, fmt(fallback), true);
+  return fallback;
+}
+
+int Config::integer(const std::string& key, Range range) const {
+  const double v = number(key, range);
+  if (std::floor(v) != v || std::fabs(v) > 2e9) fail(key, "expected a whole number, got " + fmt(v));
+  return static_cast<int>(v);
+}
+
+int Config::integer(const std::string& key, int fallback, Range range) const {
+  mark_used(key);
+  if (has(key)) return integer(key, range);
+  record(key, std::to_string(fallback), true);
+  return fallback;
+}
+
+bool Config::boolean(const std::string& key, bool fallback) const {
+  mark_used(key);
+  if (!has(key)) {
+    record(key, fallback ? "true" : "false", true);
+    return fallback;
+  }
+  YAML::Node n = get(key);
+  try {
+    if (n.IsScalar()) {
+      const bool b = n.as<bool>();
+      record(key, b ? "true" : "false", false);
+      return b;
+    }
+  } catch (const YAML::Exception&) {
+  }
+  fail(key, "expected true or false, got " + scalar_text(n));
+}
+
+std::string Config::string(const std::string& key) const {
+  mark_used(key);
+  YAML::Node n = get(key);
+  if (!n.IsDefined() || n.IsNull()) fail(key, "is required (expected a word)");
+  if (!n.IsScalar()) fail(key, "expected a word, got " + scalar_text(n));
+  record(key, n.Scalar(), false);
+  return n.Scalar();
+}
+
+std::string Config::string(const std::string& key, const std::string& fallback) const {
+  mark_used(key);
+  if (has(key)) return string(key);
+  record(key, fallback, true);
+  return fallback;
+}
+
+std::string Config::choice(const std::string& key, const std::string& fallback,
+                           const std::vector<std::string>& allowed) const {
+  const std::string v = string(key, fallback);
+  for (const auto& a : allowed)
+    if (a == v) return v;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  const std::string near = closest_match(v, allowed);
+  fail(key, "'" + v + "' is not one of: " + list +
+                (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
+}
+
+std::vector<double> Config::numbers(const std::string& key, std::size_t count) const {
+  mark_used(key);
+  YAML::Node n = get(key);
+  if (!n.IsDefined() || n.IsNull()) fail(key, "is required (expected a list of " + std::to_string(count) + " numbers)");
+  if (!n.IsSequence() || n.size() != count)
+    fail(key, "expected a list of " + std::to_string(count) + " numbers, got " +
+                  (n.IsSequence() ? "a list of " + std::to_string(n.size()) : scalar_text(n)));
+  std::vector<double> out;
+  for (std::size_t k = 0; k < count; ++k) {
+    try {
+      out.push_back(n[k].as<double>());
+    } catch (const YAML::Exception&) {
+      throw ConfigError(locate(n[k].Mark(), dotted(key)) + ": key '" + dotted(key) +
+                        "': item " + std::to_string(k) + " is not a number (" + scalar_text(n[k]) + ")");
+    }
+    if (!std::isfinite(out.back())) fail(key, "items must be finite numbers");
+  }
+  std::string text = "[";
+  for (std::size_t k = 0; k < out.size(); ++k) text += (k ? ", " : "") + fmt(out[k]);
+  record(key, text + "]", false);
+  return out;
+}
+
+std::vector<std::string> Config::words(const std::string& key) const {
+  mark_used(key);
+  YAML::Node n = get(key);
+  std::vector<std::string> out;
+  if (!n.IsDefined() || n.IsNull()) return out;
+  if (!n.IsSequence()) fail(key, "expected a list of words, got " + scalar_text(n));
+  std::string text = "[";
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    if (!n[k].IsScalar())
+      throw ConfigError(locate(n[k].Mark(), dotted(key)) + ": key '" + dotted(key) + "': item " +
+                        std::to_string(k) + " is not a word");
+    out.push_back(n[k].Scalar());
+    text += (k ? ", " : "") + out.back();
+  }
+  record(key, text + "]", false);
+  return out;
+}
+
+std::vector<std::vector<double>> Config::table(const std::string& key, std::size_t width) const {
+  mark_used(key);
+  YAML::Node n = get(key);
+  if (!n.IsDefined() || n.IsNull()) fail(key, "is required (expected a list of rows)");
+  if (!n.IsSequence() || n.size() == 0) fail(key, "expected a list of rows, got " + scalar_text(n));
+  std::vector<std::vector<double>> out;
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    const YAML::Node row = n[k];
+    const std::string at = locate(row.Mark(), dotted(key)) + ": key '" + dotted(key) + "': row " + std::to_string(k);
+    if (!row.IsSequence() || row.size() != width)
+      throw ConfigError(at + ": expected " + std::to_string(width) + " numbers");
+    std::vector<double> r;
+    for (std::size_t c = 0; c < width; ++c) {
+      try {
+        r.push_back(row[c].as<double>());
+      } catch (const YAML::Exception&) {
+        throw ConfigError(at + ": item " + std::to_string(c) + " is not a number");
+      }
+    }
+    out.push_back(r);
+  }
+  record(key, "<table of " + std::to_string(out.size()) + " rows>", false);
+  return out;
+}
+
+Config Config::child(const std::string& key) const {
+  mark_used(key);
+  YAML::Node n = get(key);
+  if (!n.IsDefined() || n.IsNull()) fail(key, "is required (expected a mapping of keys)");
+  if (!n.IsMap()) fail(key, "expected a mapping of keys, got " + scalar_text(n));
+  Config c(n, dotted(key), origin_);
+  c.resolved_ = resolved_;
+  return c;
+}
+
+Config Config::child_or_empty(const std::string& key) const {
+  mark_used(key);
+  if (!has(key)) {
+    Config c(YAML::Node(YAML::NodeType::Map), dotted(key), origin_);
+    c.resolved_ = resolved_;
+    return c;
+  }
+  return child(key);
+}
+
+std::vector<Config> Config::list(const std::string& key) const {
+  mark_used(key);
+  std::vector<Config> out;
+  YAML::Node n = get(key);
+  if (!n.IsDefined() || n.IsNull()) return out;
+  if (!n.IsSequence()) fail(key, "expected a list, got " + scalar_text(n));
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    const std::string p = dotted(key) + "." + std::to_string(k);
+    if (!n[k].IsMap())
+      throw ConfigError(locate(n[k].Mark(), p) + ": key '" + p + "': expected a mapping, got " +
+                        scalar_text(n[k]));
+    out.emplace_back(n[k], p, origin_);
+    out.back().resolved_ = resolved_;
+  }
+  return out;
+}
+
+std::vector<std::string> Config::keys() const {
+  std::vector<std::string> k;
+  if (node_.IsMap())
+    for (auto it = node_.begin(); it != node_.end(); ++it) k.push_back(it->first.Scalar());
+  return k;
+}
+
+void Config::done() const {
+  std::vector<std::string> known(used_->begin(), used_->end());
+  if (!node_.IsMap()) return;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (used_->count(k)) continue;
+    const std::string near = closest_match(k, known);
+    throw ConfigError(locate(it->first.Mark(), dotted(k)) + ": unknown key '" + dotted(k) + "'" +
+                      (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
+  }
+}
+
+std::map<std::string, double> Config::params(const std::vector<ParamSpec>& specs,
+                                             const std::string& skip_key) const {
+  std::map<std::string, double> out;
+  if (!skip_key.empty()) mark_used(skip_key);
+  for (const auto& s : specs) {
+    Range r{s.min, s.max, s.min_exclusive, false};
+    if (s.required())
+      out[s.name] = number(s.name, r);
+    else
+      out[s.name] = number(s.name, s.default_value, r);
+  }
+  done();
+  return out;
+}
+
+}  // namespace geosph

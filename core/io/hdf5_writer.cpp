@@ -1,0 +1,115 @@
+#include "core/io/hdf5_writer.hpp"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <vector>
+
+namespace geosph {
+
+namespace {
+std::string part_name(const std::string& p) { return p + ".part"; }
+
+void string_attribute(hid_t obj, const char* name, const std::string& value) {
+  hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, value.empty() ? 1 : value.size());
+  H5Tset_strpad(type, H5T_STR_NULLTERM);
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t attr = H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attr, type, value.empty() ? "" : value.c_str());
+  H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+void double_attribute(hid_t obj, const char* name, double value) {
+  hid_t space = H5Screate(H5S_SCALAR);
+  hid_t attr = H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
+  H5Aclose(attr);
+  H5Sclose(space);
+}
+
+void dataset(hid_t group, const std::string& name, hid_t type, const void* data, hsize_t rows,
+             hsize_t cols, const std::string& units) {
+  hsize_t dims[2] = {rows, cols};
+  hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
+  hid_t ds = H5Dcreate2(group, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (ds < 0) throw std::runtime_error("HDF5: cannot create dataset " + name);
+  if (rows > 0) H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  string_attribute(ds, "units", units);
+  H5Dclose(ds);
+  H5Sclose(space);
+}
+
+template <int D, class V>
+std::vector<double> flatten(const std::vector<V>& v) {
+  std::vector<double> out;
+  out.reserve(v.size() * D);
+  for (const auto& e : v)
+    for (int d = 0; d < D; ++d) out.push_back(e[d]);
+  return out;
+}
+}  // namespace
+
+Hdf5Writer::Hdf5Writer(std::string path, const std::string& case_text,
+                       const std::string& resolved_case, int dimension)
+    : path_(std::move(path)) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  file_ = H5Fcreate(part_name(path_).c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("cannot create " + part_name(path_));
+  string_attribute(file_, "case", case_text);
+  string_attribute(file_, "resolved_case", resolved_case);
+  string_attribute(file_, "sign_convention", "tension positive; pressure positive in compression");
+  double_attribute(file_, "dimension", dimension);
+  frames_ = H5Gcreate2(file_, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+}
+
+Hdf5Writer::~Hdf5Writer() {
+  try {
+    close();
+  } catch (...) {
+  }
+}
+
+void Hdf5Writer::close() {
+  if (file_ < 0) return;
+  H5Gclose(frames_);
+  H5Fclose(file_);
+  file_ = -1;
+  std::error_code ec;
+  std::filesystem::rename(part_name(path_), path_, ec);
+  if (ec) throw std::runtime_error("cannot move " + part_name(path_) + " to " + path_);
+}
+
+template <int D>
+void Hdf5Writer::write_frame(const World<D>& w, int frame) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06d", frame);
+  hid_t g = H5Gcreate2(frames_, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  double_attribute(g, "time", w.t);
+  double_attribute(g, "step", static_cast<double>(w.step));
+  for (const auto& L : w.layers) {
+    hid_t lg = H5Gcreate2(g, L.name().c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hsize_t n = L.size();
+    dataset(lg, "x", H5T_NATIVE_DOUBLE, flatten<D>(L.x).data(), n, D, "m");
+    dataset(lg, "v", H5T_NATIVE_DOUBLE, flatten<D>(L.v).data(), n, D, "m/s");
+    dataset(lg, "p", H5T_NATIVE_DOUBLE, L.p.data(), n, 1, "Pa");
+    dataset(lg, "rho", H5T_NATIVE_DOUBLE, L.rho.data(), n, 1, "kg/m^3");
+    dataset(lg, "m", H5T_NATIVE_DOUBLE, L.m.data(), n, 1, "kg");
+    dataset(lg, "id", H5T_NATIVE_INT64, L.id.data(), n, 1, "-");
+    for (const auto& [key, f] : L.scalars()) dataset(lg, key, H5T_NATIVE_DOUBLE, f.data(), n, 1, "-");
+    for (const auto& [key, f] : L.vectors())
+      dataset(lg, key, H5T_NATIVE_DOUBLE, flatten<D>(f).data(), n, D, "-");
+    H5Gclose(lg);
+  }
+  H5Gclose(g);
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+template void Hdf5Writer::write_frame<2>(const World<2>&, int);
+template void Hdf5Writer::write_frame<3>(const World<3>&, int);
+
+}  // namespace geosph

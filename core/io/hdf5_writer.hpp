@@ -1,0 +1,29 @@
+// All fields of every layer per frame, with units, and the resolved case as attributes.
+// The file grows under <name>.part during the run and is renamed when the run ends.
+#pragma once
+
+#include <string>
+
+#include "core/world.hpp"
+
+namespace geosph {
+
+class Hdf5Writer {
+ public:
+  Hdf5Writer(std::string path, const std::string& case_text, const std::string& resolved_case,
+             int dimension);
+  ~Hdf5Writer();
+  Hdf5Writer(const Hdf5Writer&) = delete;
+  Hdf5Writer& operator=(const Hdf5Writer&) = delete;
+
+  template <int D>
+  void write_frame(const World<D>& w, int frame);
+  void close();  // flushes and renames into place
+
+ private:
+  std::string path_;
+  long file_ = -1;
+  long frames_ = -1;
+};
+
+}  // namespace geosph

@@ -1,0 +1,132 @@
+// Structure-of-arrays storage of one particle layer, with named extra fields.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/vec.hpp"
+
+namespace geosph {
+
+template <int D>
+class ParticleSet {
+ public:
+  explicit ParticleSet(std::string name = {}) : name_(std::move(name)) {}
+
+  const std::string& name() const { return name_; }
+  std::size_t size() const { return x.size(); }
+  // Particles [0, owned) are integrated here; [owned, size) are halo copies (MPI, later).
+  std::size_t owned() const { return size() - halo_count; }
+
+  // Core fields every layer carries.
+  std::vector<Vec<D>> x, v, a, v_shift;  // position, velocity, acceleration, XSPH drift correction
+  std::vector<double> m, rho, drho, p;    // mass, density, its rate, pressure
+  std::vector<std::int64_t> id;
+  std::size_t halo_count = 0;
+
+  // Named extra fields a law or a boundary declares; look them up once, outside pair loops.
+  std::vector<double>& scalar(const std::string& key) { return get(scalars_, key); }
+  std::vector<Vec<D>>& vector(const std::string& key) { return get(vectors_, key); }
+  std::vector<Mat3>& tensor(const std::string& key) { return get(tensors_, key); }
+  const std::vector<double>& scalar(const std::string& key) const { return get(scalars_, key); }
+  const std::vector<Vec<D>>& vector(const std::string& key) const { return get(vectors_, key); }
+  const std::vector<Mat3>& tensor(const std::string& key) const { return get(tensors_, key); }
+  bool has_scalar(const std::string& key) const { return scalars_.count(key) > 0; }
+  bool has_vector(const std::string& key) const { return vectors_.count(key) > 0; }
+  bool has_tensor(const std::string& key) const { return tensors_.count(key) > 0; }
+
+  void add_scalar(const std::string& key, double init = 0.0) {
+    scalars_.try_emplace(key, size(), init);
+  }
+  void add_vector(const std::string& key) { vectors_.try_emplace(key, size(), Vec<D>::Zero()); }
+  void add_tensor(const std::string& key) { tensors_.try_emplace(key, size(), Mat3::Zero()); }
+
+  const std::map<std::string, std::vector<double>>& scalars() const { return scalars_; }
+  const std::map<std::string, std::vector<Vec<D>>>& vectors() const { return vectors_; }
+  const std::map<std::string, std::vector<Mat3>>& tensors() const { return tensors_; }
+
+  // Appends one particle; every field grows together, extra fields get zeros.
+  void push_back(const Vec<D>& pos, const Vec<D>& vel, double mass, double density) {
+    x.push_back(pos);
+    v.push_back(vel);
+    a.push_back(Vec<D>::Zero());
+    v_shift.push_back(Vec<D>::Zero());
+    m.push_back(mass);
+    rho.push_back(density);
+    drho.push_back(0.0);
+    p.push_back(0.0);
+    id.push_back(static_cast<std::int64_t>(id.size()));
+    for (auto& [k, f] : scalars_) f.push_back(0.0);
+    for (auto& [k, f] : vectors_) f.push_back(Vec<D>::Zero());
+    for (auto& [k, f] : tensors_) f.push_back(Mat3::Zero());
+  }
+
+  // Applies new_index -> old_index to every field at once (used to sort by cell).
+  void permute(const std::vector<std::size_t>& order) {
+    if (order.size() != size()) throw std::logic_error("permute: order has the wrong length");
+    apply(order);
+  }
+
+  // Removes the particles whose flag is true, in all fields, keeping the order of the rest.
+  void remove(const std::vector<bool>& drop) {
+    std::vector<std::size_t> keep;
+    keep.reserve(size());
+    for (std::size_t i = 0; i < size(); ++i)
+      if (!drop[i]) keep.push_back(i);
+    apply(keep);
+  }
+
+  void resize(std::size_t n) {
+    x.resize(n, Vec<D>::Zero());
+    v.resize(n, Vec<D>::Zero());
+    a.resize(n, Vec<D>::Zero());
+    v_shift.resize(n, Vec<D>::Zero());
+    m.resize(n, 0.0);
+    rho.resize(n, 0.0);
+    drho.resize(n, 0.0);
+    p.resize(n, 0.0);
+    id.resize(n, -1);
+    for (auto& [k, f] : scalars_) f.resize(n, 0.0);
+    for (auto& [k, f] : vectors_) f.resize(n, Vec<D>::Zero());
+    for (auto& [k, f] : tensors_) f.resize(n, Mat3::Zero());
+  }
+
+ private:
+  template <class T>
+  static void gather(std::vector<T>& f, const std::vector<std::size_t>& idx) {
+    std::vector<T> out;
+    out.reserve(idx.size());
+    for (std::size_t i : idx) out.push_back(f[i]);
+    f.swap(out);
+  }
+  void apply(const std::vector<std::size_t>& idx) {
+    gather(x, idx);
+    gather(v, idx);
+    gather(a, idx);
+    gather(v_shift, idx);
+    gather(m, idx);
+    gather(rho, idx);
+    gather(drho, idx);
+    gather(p, idx);
+    gather(id, idx);
+    for (auto& [k, f] : scalars_) gather(f, idx);
+    for (auto& [k, f] : vectors_) gather(f, idx);
+    for (auto& [k, f] : tensors_) gather(f, idx);
+  }
+  template <class M>
+  static auto& get(M& map, const std::string& key) {
+    auto it = map.find(key);
+    if (it == map.end()) throw std::out_of_range("no particle field named '" + key + "'");
+    return it->second;
+  }
+
+  std::string name_;
+  std::map<std::string, std::vector<double>> scalars_;
+  std::map<std::string, std::vector<Vec<D>>> vectors_;
+  std::map<std::string, std::vector<Mat3>> tensors_;
+};
+
+}  // namespace geosph

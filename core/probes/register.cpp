@@ -1,0 +1,67 @@
+#include "core/probes/probes.hpp"
+
+namespace geosph {
+
+namespace {
+template <int D>
+std::size_t probe_layer(const Config& c, const World<D>& w) {
+  const std::string name = c.string("layer");
+  if (!w.has_layer(name)) {
+    std::vector<std::string> names;
+    for (const auto& l : w.layers) names.push_back(l.name());
+    const std::string near = closest_match(name, names);
+    c.fail("layer", "no layer named '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  }
+  return w.layer_index(name);
+}
+}  // namespace
+
+template <int D>
+void register_probes(ProbeRegistry<D>& r) {
+  using Ptr = std::unique_ptr<Probe<D>>;
+  r.add("surface_height", [](const Config& c, const World<D>& w) -> Ptr {
+    const auto layer = probe_layer(c, w);
+    const auto at = c.numbers("at", D - 1);
+    Vec<D - 1> pos;
+    for (int d = 0; d < D - 1; ++d) pos[d] = at[static_cast<std::size_t>(d)];
+    const double band = c.number("band", w.dx, Range::positive());
+    return std::make_unique<SurfaceHeightProbe<D>>(c.string("name"), layer, pos, band, w.dx);
+  }, {{"at", "m", NAN, -1e300, 1e300, "horizontal position (D-1 numbers)"},
+      {"band", "m", 0.0, 0.0, 1e300, "width of the sampled band (default dx)"}},
+        "free-surface height of a layer above a horizontal position");
+  r.add("front", [](const Config& c, const World<D>& w) -> Ptr {
+    const auto layer = probe_layer(c, w);
+    const std::string axis = c.choice("axis", "x", D == 2 ? std::vector<std::string>{"x", "y"}
+                                                          : std::vector<std::string>{"x", "y", "z"});
+    const double origin = c.number("origin", 0.0);
+    return std::make_unique<FrontProbe<D>>(c.string("name"), layer, axis[0] - 'x', origin, w.dx);
+  }, {{"axis", "-", 0.0, 0, 0, "x, y or z"}, {"origin", "m", 0.0, -1e300, 1e300, "front measured from here"}},
+        "furthest extent of a layer along an axis");
+  r.add("pressure", [](const Config& c, const World<D>& w) -> Ptr {
+    const auto layer = probe_layer(c, w);
+    return std::make_unique<PressureProbe<D>>(c.string("name"), layer, c.vec<D>("at"));
+  }, {{"at", "m", NAN, -1e300, 1e300, "point (D numbers)"}}, "Shepard-interpolated pressure at a point");
+  r.add("hydrostatic_error", [](const Config& c, const World<D>& w) -> Ptr {
+    const auto layer = probe_layer(c, w);
+    const double surface = c.number("surface");
+    const double rho = c.number("density", 1000.0, Range::positive());
+    return std::make_unique<HydrostaticErrorProbe<D>>(c.string("name"), layer, surface, rho);
+  }, {{"surface", "m", NAN, -1e300, 1e300, "free-surface height H"},
+      {"density", "kg/m^3", 1000.0, 0.0, 1e300, "reference density"}},
+        "normalised L2 error of particle pressures against rho g (H - z)");
+  r.add("volume", [](const Config& c, const World<D>& w) -> Ptr {
+    const auto layer = probe_layer(c, w);
+    return std::make_unique<VolumeProbe<D>>(c.string("name"), layer);
+  }, {}, "volume of a layer, sum of m / rho");
+  r.add("density_variation", [](const Config& c, const World<D>& w) -> Ptr {
+    const auto layer = probe_layer(c, w);
+    const double rho = c.number("density", 1000.0, Range::positive());
+    return std::make_unique<DensityVariationProbe<D>>(c.string("name"), layer, rho);
+  }, {{"density", "kg/m^3", 1000.0, 0.0, 1e300, "reference density"}},
+        "largest |rho / rho0 - 1| over a layer");
+}
+
+template void register_probes<2>(ProbeRegistry<2>&);
+template void register_probes<3>(ProbeRegistry<3>&);
+
+}  // namespace geosph

@@ -1,0 +1,89 @@
+// String-keyed factories with a description of each entry's parameters, one registry per family.
+#pragma once
+
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/suggest.hpp"
+
+namespace geosph {
+
+// One parameter of a registered model: what `geosph models` prints and the loader validates.
+struct ParamSpec {
+  std::string name;
+  std::string unit;
+  double default_value = std::numeric_limits<double>::quiet_NaN();  // NaN: required
+  double min = -std::numeric_limits<double>::infinity();
+  double max = std::numeric_limits<double>::infinity();
+  std::string description;
+  bool min_exclusive = false;
+  bool required() const { return default_value != default_value; }
+};
+
+class UnknownKeyError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+template <class Product, class... Args>
+class Registry {
+ public:
+  using Factory = std::function<Product(Args...)>;
+  struct Entry {
+    Factory make;
+    std::vector<ParamSpec> params;
+    std::string description;
+  };
+
+  explicit Registry(std::string family) : family_(std::move(family)) {}
+
+  void add(const std::string& key, Factory make, std::vector<ParamSpec> params = {},
+           std::string description = {}) {
+    if (entries_.count(key)) throw std::logic_error(family_ + " '" + key + "' registered twice");
+    entries_.emplace(key, Entry{std::move(make), std::move(params), std::move(description)});
+  }
+
+  bool contains(const std::string& key) const { return entries_.count(key) > 0; }
+
+  const Entry& entry(const std::string& key) const {
+    auto it = entries_.find(key);
+    if (it == entries_.end()) throw UnknownKeyError(unknown_message(key));
+    return it->second;
+  }
+
+  Product create(const std::string& key, Args... args) const {
+    return entry(key).make(std::forward<Args>(args)...);
+  }
+
+  std::vector<std::string> keys() const {
+    std::vector<std::string> k;
+    for (const auto& [name, e] : entries_) k.push_back(name);
+    return k;
+  }
+  const std::string& family() const { return family_; }
+  const std::map<std::string, Entry>& entries() const { return entries_; }
+
+  std::string unknown_message(const std::string& key) const {
+    std::string msg = "unknown " + family_ + " '" + key + "'";
+    const std::string near = closest_match(key, keys());
+    if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+    msg += "; valid: ";
+    bool first = true;
+    for (const auto& k : keys()) {
+      msg += (first ? "" : ", ") + k;
+      first = false;
+    }
+    return msg;
+  }
+
+ private:
+  std::string family_;
+  std::map<std::string, Entry> entries_;
+};
+
+}  // namespace geosph

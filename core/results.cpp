@@ -1,0 +1,134 @@
+#include "core/results.hpp"
+
+namespace geosph {
+
+namespace {
+
+std::string probe_name(const Config& c, const std::string& key, const std::vector<std::string>& probes) {
+  const std::string p = c.string(key);
+  if (std::find(probes.begin(), probes.end(), p) == probes.end()) {
+    const std::string near = closest_match(p, probes);
+    c.fail(key, "no probe named '" + p + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  }
+  return p;
+}
+
+// Final value of one probe minus the final value of another.
+class Difference final : public Result {
+ public:
+  Difference(std::string n, std::string a, std::string b) : Result(std::move(n)), a_(a), b_(b) {}
+  double evaluate(const ProbeSeries& s) const override {
+    return s.t.empty() ? NAN : s.of(a_).back() - s.of(b_).back();
+  }
+
+ private:
+  std::string a_, b_;
+};
+
+// Final over initial value, minus one (e.g. the volume error of a layer).
+class RelativeChange final : public Result {
+ public:
+  RelativeChange(std::string n, std::string p) : Result(std::move(n)), p_(p) {}
+  double evaluate(const ProbeSeries& s) const override {
+    if (s.t.empty()) return NAN;
+    const auto& v = s.of(p_);
+    return v.back() / v.front() - 1.0;
+  }
+
+ private:
+  std::string p_;
+};
+
+// Largest minus smallest value of a probe from a time on (drift, sloshing amplitude).
+class ValueRange final : public Result {
+ public:
+  ValueRange(std::string n, std::string p, double from) : Result(std::move(n)), p_(p), from_(from) {}
+  double evaluate(const ProbeSeries& s) const override {
+    const auto& v = s.of(p_);
+    double lo = INFINITY, hi = -INFINITY;
+    for (std::size_t k = 0; k < s.t.size(); ++k)
+      if (s.t[k] >= from_) {
+        lo = std::min(lo, v[k]);
+        hi = std::max(hi, v[k]);
+      }
+    return hi >= lo ? hi - lo : NAN;
+  }
+
+ private:
+  std::string p_;
+  double from_;
+};
+
+// RMS of the relative difference to a reference table, in scaled time and value
+// (T = t * time_scale, Z = value * value_scale), over reference points with T <= until.
+class ReferenceRms final : public Result {
+ public:
+  ReferenceRms(std::string n, std::string p, double ts, double vs, double until,
+               std::vector<std::pair<double, double>> ref)
+      : Result(std::move(n)), p_(p), ts_(ts), vs_(vs), until_(until), ref_(std::move(ref)) {}
+  double evaluate(const ProbeSeries& s) const override {
+    if (s.t.empty()) return NAN;
+    double sum = 0.0;
+    int count = 0;
+    for (const auto& [T, Z] : ref_) {
+      if (T > until_ || T / ts_ > s.t.back() + 1e-12) continue;
+      const double z = s.at(p_, T / ts_) * vs_;
+      sum += (z - Z) * (z - Z) / (Z * Z);
+      ++count;
+    }
+    return count ? std::sqrt(sum / count) : NAN;
+  }
+
+ private:
+  std::string p_;
+  double ts_, vs_, until_;
+  std::vector<std::pair<double, double>> ref_;
+};
+
+}  // namespace
+
+void register_results(ResultRegistry& r) {
+  r.add("difference", [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+    c.string("model");
+    auto n = c.string("name");
+    const auto of = c.words("of");
+    if (of.size() != 2) c.fail("of", "expected two probe names [a, b]");
+    for (const auto& p : of)
+      if (std::find(probes.begin(), probes.end(), p) == probes.end()) c.fail("of", "no probe named '" + p + "'");
+    const std::string a = of[0], b = of[1];
+    c.done();
+    return std::make_unique<Difference>(n, a, b);
+  }, {}, "final value of probe a minus that of probe b; keys: of: [a, b]");
+  r.add("relative_change", [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+    c.string("model");
+    auto n = c.string("name");
+    auto p = probe_name(c, "probe", probes);
+    c.done();
+    return std::make_unique<RelativeChange>(n, p);
+  }, {}, "final / initial - 1 of a probe; keys: probe");
+  r.add("range", [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+    c.string("model");
+    auto n = c.string("name");
+    auto p = probe_name(c, "probe", probes);
+    const double from = c.number("from", 0.0, geosph::Range::non_negative());
+    c.done();
+    return std::make_unique<ValueRange>(n, p, from);
+  }, {}, "max - min of a probe for t >= from; keys: probe, from");
+  r.add("reference_rms", [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+    c.string("model");
+    auto n = c.string("name");
+    auto p = probe_name(c, "probe", probes);
+    const double ts = c.number("time_scale", 1.0, geosph::Range::positive());
+    const double vs = c.number("value_scale", 1.0, geosph::Range::positive());
+    const double until = c.number("until", 1e300);
+    std::vector<std::pair<double, double>> ref;
+    for (const auto& row : c.table("reference", 2)) {
+      if (row[1] == 0.0) c.fail("reference", "reference values must be non-zero");
+      ref.emplace_back(row[0], row[1]);
+    }
+    c.done();
+    return std::make_unique<ReferenceRms>(n, p, ts, vs, until, ref);
+  }, {}, "RMS relative error against a reference table [[T, Z], ...]; keys: probe, time_scale, value_scale, until, reference");
+}
+
+}  // namespace geosph

@@ -1,0 +1,154 @@
+// The step loop: Verlet time stepping (as in DualSPHysics) over all moving layers, one rate
+// evaluation per step with x, v and rho at the same time level, an Euler step every
+// `verlet_reset` steps so the two interleaved Verlet sequences stay coupled, adaptive dt from
+// every component, particles re-sorted by cell every few steps.
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "core/world.hpp"
+
+namespace geosph {
+
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct StepControl {
+  double cfl = 0.2;
+  double dt_max = 1e-2;
+  double dt_min = 1e-9;  // a step below this means the run has blown up
+  int sort_interval = 25;
+  int verlet_reset = 40;
+  bool check_domain = false;
+  std::vector<double> domain_min, domain_max;  // D numbers each when check_domain
+};
+
+template <int D>
+class Simulation {
+ public:
+  World<D> world;
+  std::vector<std::unique_ptr<Component<D>>> components;
+  StepControl control;
+
+  // Rates and dt at t = 0, so the first half kick has something to use.
+  void initialize() {
+    for (std::size_t l = 0; l < world.layers.size(); ++l) {
+      if (!world.integrated[l]) continue;
+      auto& L = world.layers[l];
+      L.add_vector("velocity_previous");
+      L.add_scalar("density_previous");
+      L.vector("velocity_previous") = L.v;
+      L.scalar("density_previous") = L.rho;
+    }
+    sort_layers(true);
+    evaluate_rates();
+    world.dt = next_dt();
+  }
+
+  void step() {
+    const double dt = world.dt;
+    for (auto& c : components) c->before_drift(world);
+    advance(dt, world.step % static_cast<std::size_t>(control.verlet_reset) == 0);
+    for (auto& c : components) c->after_drift(world);
+    world.t += dt;
+    ++world.step;
+    check_state();
+    sort_layers(world.step % static_cast<std::size_t>(control.sort_interval) == 0);
+    evaluate_rates();
+    world.dt = next_dt();
+  }
+
+ private:
+  void evaluate_rates() {
+    for (std::size_t l = 0; l < world.layers.size(); ++l) {
+      if (!world.integrated[l]) continue;
+      auto& L = world.layers[l];
+      std::fill(L.a.begin(), L.a.end(), Vec<D>::Zero());
+      std::fill(L.drho.begin(), L.drho.end(), 0.0);
+      std::fill(L.v_shift.begin(), L.v_shift.end(), Vec<D>::Zero());
+    }
+    for (auto& c : components) c->prepare(world);
+    for (auto& c : components) c->interact(world);
+  }
+
+  void sort_layers(bool resort) {
+    world.rebuild_neighbours();
+    if (!resort) return;
+    for (std::size_t l = 0; l < world.layers.size(); ++l)
+      world.layers[l].permute(world.neighbours.cell_order(l));
+    world.rebuild_neighbours();
+  }
+
+  // x_{n+1} = x_n + dt (v_n + v_xsph) + dt^2/2 a_n; v_{n+1} = v_{n-1} + 2 dt a_n (Euler: v_n + dt a_n).
+  void advance(double dt, bool euler) {
+    for (std::size_t l = 0; l < world.layers.size(); ++l) {
+      if (!world.integrated[l]) continue;
+      auto& L = world.layers[l];
+      auto& v_prev = L.vector("velocity_previous");
+      auto& rho_prev = L.scalar("density_previous");
+      const double half_dt2 = 0.5 * dt * dt;
+      const double step_v = euler ? dt : 2.0 * dt;
+      const long n = static_cast<long>(L.owned());
+#pragma omp parallel for schedule(static)
+      for (long i = 0; i < n; ++i) {
+        L.x[i] += dt * (L.v[i] + L.v_shift[i]) + half_dt2 * L.a[i];
+        const Vec<D> v_base = euler ? L.v[i] : v_prev[i];
+        const double rho_base = euler ? L.rho[i] : rho_prev[i];
+        v_prev[i] = L.v[i];
+        rho_prev[i] = L.rho[i];
+        L.v[i] = v_base + step_v * L.a[i];
+        L.rho[i] = rho_base + step_v * L.drho[i];
+      }
+    }
+  }
+
+  double next_dt() const {
+    double dt = control.dt_max;
+    for (const auto& c : components) dt = std::min(dt, control.cfl * c->max_dt(world));
+    if (!(dt >= control.dt_min)) {
+      std::ostringstream os;
+      os << "time step collapsed to " << dt << " s (below " << control.dt_min << ") at step "
+         << world.step << ", t = " << world.t << " s";
+      throw SimulationError(os.str());
+    }
+    return dt;
+  }
+
+  // Stops the run on the first non-finite or escaped particle, naming it.
+  void check_state() const {
+    for (std::size_t l = 0; l < world.layers.size(); ++l) {
+      if (!world.integrated[l]) continue;
+      const auto& L = world.layers[l];
+      for (std::size_t i = 0; i < L.owned(); ++i) {
+        bool bad = !L.x[i].allFinite() || !L.v[i].allFinite() || !std::isfinite(L.rho[i]);
+        std::string what = "non-finite position, velocity or density";
+        if (!bad && control.check_domain)
+          for (int d = 0; d < D; ++d)
+            if (L.x[i][d] < control.domain_min[d] || L.x[i][d] > control.domain_max[d]) {
+              bad = true;
+              what = "left the domain";
+            }
+        if (!bad && !(L.rho[i] > 0.0)) {
+          bad = true;
+          what = "density not positive";
+        }
+        if (bad) {
+          std::ostringstream os;
+          os << "step " << world.step << ", t = " << world.t << " s: layer '" << L.name()
+             << "' particle id " << L.id[i] << " at (" << L.x[i].transpose() << "): " << what
+             << " (rho = " << L.rho[i] << ", |v| = " << L.v[i].norm() << ")";
+          throw SimulationError(os.str());
+        }
+      }
+    }
+  }
+};
+
+}  // namespace geosph

@@ -1,0 +1,69 @@
+// Everything one step acts on: the layers, the shared neighbour grid, the kernel and the clock.
+#pragma once
+
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/kernel.hpp"
+#include "core/neighbours.hpp"
+#include "core/particles.hpp"
+
+namespace geosph {
+
+template <int D>
+struct World {
+  std::vector<ParticleSet<D>> layers;
+  std::vector<bool> integrated;  // layers the time integrator moves (walls stay put)
+  Kernel<D> kernel{CubicSpline<D>(1.0)};
+  NeighbourSearch<D> neighbours;
+  Vec<D> gravity = Vec<D>::Zero();
+  double dx = 0.0;  // initial particle spacing
+  double t = 0.0, dt = 0.0;
+  std::size_t step = 0;
+
+  std::size_t add_layer(const std::string& name, bool moves) {
+    for (const auto& l : layers)
+      if (l.name() == name) throw std::invalid_argument("two layers named '" + name + "'");
+    layers.emplace_back(name);
+    integrated.push_back(moves);
+    return layers.size() - 1;
+  }
+  std::size_t layer_index(const std::string& name) const {
+    for (std::size_t k = 0; k < layers.size(); ++k)
+      if (layers[k].name() == name) return k;
+    throw std::out_of_range("no layer named '" + name + "'");
+  }
+  bool has_layer(const std::string& name) const {
+    for (const auto& l : layers)
+      if (l.name() == name) return true;
+    return false;
+  }
+  std::size_t particle_count() const {
+    std::size_t n = 0;
+    for (const auto& l : layers) n += l.size();
+    return n;
+  }
+  void rebuild_neighbours() { neighbours.rebuild(layers, kernel_support(kernel)); }
+};
+
+// A phase, boundary or coupling: contributes its work to the ordered stages of a step.
+template <int D>
+class Component {
+ public:
+  virtual ~Component() = default;
+  virtual std::string name() const = 0;
+  // Per-particle state before any pair loop (pressure from density, stress, ...).
+  virtual void prepare(World<D>&) {}
+  // Pair loops, in component order: boundary values first, then the rates of each layer.
+  virtual void interact(World<D>&) {}
+  // Before and after positions move (monitors, constraints).
+  virtual void before_drift(World<D>&) {}
+  virtual void after_drift(World<D>&) {}
+  // The largest stable step this component allows at CFL = 1.
+  virtual double max_dt(const World<D>&) const { return std::numeric_limits<double>::infinity(); }
+};
+
+}  // namespace geosph

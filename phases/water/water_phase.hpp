@@ -1,0 +1,142 @@
+// Weakly compressible water (seed paper): continuity, momentum with pressure, Monaghan artificial
+// viscosity and gravity, XSPH, optional delta-SPH density diffusion with a hydrostatic correction.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "constitutive/eos/equation_of_state.hpp"
+#include "core/fluid_layer.hpp"
+#include "core/pair_loop.hpp"
+#include "core/world.hpp"
+
+namespace geosph {
+
+struct WaterParameters {
+  double alpha = 0.02;   // artificial viscosity, linear term
+  double beta = 0.0;     // artificial viscosity, quadratic term
+  double xsph = 0.001;   // XSPH epsilon (seed paper)
+  double density_diffusion = 0.0;  // delta-SPH coefficient; 0 = off
+  bool wall_no_slip = true;        // artificial viscosity acts against dummy walls too
+};
+
+// A source layer of the water momentum sum, by kind.
+enum class WaterSource : int { water = 0, dummy_wall = 1, repulsive_wall = 2 };
+
+template <int D>
+class WaterPhase final : public Component<D>, public FluidLayer {
+ public:
+  WaterPhase(std::size_t layer, std::unique_ptr<EquationOfState> eos, WaterParameters params)
+      : layer_(layer), eos_(std::move(eos)), params_(params) {}
+
+  std::string name() const override { return "water"; }
+  const EquationOfState& eos() const { return *eos_; }
+  std::size_t layer() const override { return layer_; }
+  double density_for_pressure(double p) const override { return eos_->density(p); }
+  void add_dummy_wall(std::size_t layer) override { dummy_walls_.push_back(layer); }
+  void add_repulsive_wall(const RepulsiveWall& w) override { repulsive_.push_back(w); }
+
+  void prepare(World<D>& w) override {
+    auto& L = w.layers[layer_];
+    c_max_ = eos_->update_pressure(L.rho, L.p, L.size());
+  }
+
+  void interact(World<D>& w) override;
+
+  double max_dt(const World<D>& w) const override {
+    const auto& L = w.layers[layer_];
+    double v2 = 0.0, a2 = 0.0;
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      v2 = std::max(v2, L.v[i].squaredNorm());
+      a2 = std::max(a2, L.a[i].squaredNorm());
+    }
+    const double h = kernel_h(w.kernel);
+    const double dt_cfl = h / (c_max_ + std::sqrt(v2));
+    const double dt_force = a2 > 0.0 ? std::sqrt(h / std::sqrt(a2)) : dt_cfl;
+    return std::min(dt_cfl, dt_force);
+  }
+
+ private:
+  std::size_t layer_;
+  std::unique_ptr<EquationOfState> eos_;
+  WaterParameters params_;
+  std::vector<std::size_t> dummy_walls_;
+  std::vector<RepulsiveWall> repulsive_;
+  double c_max_ = 0.0;
+};
+
+// The per-pair physics of the water rates, run by the generic gather loop.
+template <int D>
+struct WaterRates {
+  struct Acc {
+    Vec<D> a = Vec<D>::Zero();
+    Vec<D> shift = Vec<D>::Zero();
+    double drho = 0.0;
+  };
+  ParticleSet<D>& self;
+  const WaterParameters& prm;
+  const std::vector<RepulsiveWall>& repulsive;  // indexed by Source::tag - 2
+  Vec<D> gravity;
+  double h, c0, rho0;
+
+  Acc initialize(std::size_t) const { return {}; }
+
+  void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j, const Pair<D>& pr) const {
+    const ParticleSet<D>& o = *s.set;
+    if (s.tag >= static_cast<int>(WaterSource::repulsive_wall)) {
+      // Monaghan (1994): f = D [(r0/r)^12 - (r0/r)^4] x / r^2 inside r0.
+      const RepulsiveWall& rw = repulsive[static_cast<std::size_t>(s.tag) - 2];
+      if (pr.r < rw.cutoff && pr.r > 0.0) {
+        const double q = rw.cutoff / pr.r;
+        const double q4 = q * q * q * q;
+        acc.a += rw.strength * (q4 * q4 * q4 - q4) / (pr.r * pr.r) * pr.xij;
+      }
+      return;
+    }
+    const bool fluid = s.tag == static_cast<int>(WaterSource::water);
+    const double rho_i = self.rho[i], rho_j = o.rho[j];
+    const Vec<D> vij = self.v[i] - o.v[j];
+    const double mj = o.m[j];
+    double coeff = self.p[i] / (rho_i * rho_i) + o.p[j] / (rho_j * rho_j);
+    const double vx = vij.dot(pr.xij);
+    if (vx < 0.0 && (fluid || prm.wall_no_slip)) {
+      const double mu = h * vx / (pr.r * pr.r + 0.01 * h * h);
+      const double rho_bar = 0.5 * (rho_i + rho_j);
+      coeff += (-prm.alpha * c0 * mu + prm.beta * mu * mu) / rho_bar;
+    }
+    acc.a -= mj * coeff * pr.grad_w;
+    acc.drho += mj * vij.dot(pr.grad_w);
+    if (fluid) {
+      acc.shift -= prm.xsph * mj / (0.5 * (rho_i + rho_j)) * pr.w * vij;
+      if (prm.density_diffusion > 0.0) {
+        // psi_ij = 2 (rho_j - rho_i - rho^H_ji) x_ji / r^2, rho^H_ji = -rho0 g.x_ij / c0^2.
+        const double hydro = -rho0 * gravity.dot(pr.xij) / (c0 * c0);
+        const double psi = 2.0 * (rho_j - rho_i - hydro) / (pr.r * pr.r);
+        acc.drho += prm.density_diffusion * h * c0 * psi * (-pr.xij.dot(pr.grad_w)) * mj / rho_j;
+      }
+    }
+  }
+
+  void update(std::size_t i, const Acc& acc) const {
+    self.a[i] += acc.a + gravity;
+    self.drho[i] += acc.drho;
+    self.v_shift[i] += acc.shift;
+  }
+};
+
+template <int D>
+void WaterPhase<D>::interact(World<D>& w) {
+  auto& L = w.layers[layer_];
+  std::vector<Source<D>> sources{{layer_, &L, static_cast<int>(WaterSource::water)}};
+  for (std::size_t k : dummy_walls_)
+    sources.push_back({k, &w.layers[k], static_cast<int>(WaterSource::dummy_wall)});
+  for (std::size_t r = 0; r < repulsive_.size(); ++r)
+    sources.push_back({repulsive_[r].layer, &w.layers[repulsive_[r].layer], static_cast<int>(2 + r)});
+  WaterRates<D> rates{L, params_, repulsive_, w.gravity, kernel_h(w.kernel),
+                      eos_->reference_sound_speed(), eos_->reference_density()};
+  run_interaction<D>(w.neighbours, layer_, L, sources, w.kernel, rates);
+}
+
+}  // namespace geosph
