@@ -12,7 +12,7 @@ endif()
 
 option(GEOSPH_OPENMP "Threads with OpenMP" ON)
 option(GEOSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(GEOSPH_WERROR "Treat warnings as errors" OFF)
+option(GEOSPH_WERROR "Treat warnings as errors" ON)
 option(GEOSPH_TESTS "Build the GoogleTest suite" ON)
 option(GEOSPH_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 

@@ -142,6 +142,15 @@ std::string Config::where(const std::string& key) const {
 }
 
 void Config::fail(const std::string& key, const std::string& what) const {
+  if (!has(key) && node_.IsMap()) {
+    // A required key that is absent is most often a misspelt one: name that one instead.
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      const std::string k = it->first.Scalar();
+      if (k != key && !used_->count(k) && closest_match(k, {key}) == key)
+        throw ConfigError(locate(it->first.Mark(), dotted(k)) + ": unknown key '" + dotted(k) +
+                          "' (did you mean '" + dotted(key) + "'?)");
+    }
+  }
   throw ConfigError(where(key) + ": key '" + dotted(key) + "': " + what);
 }
 
@@ -363,7 +372,7 @@ void Config::done() const {
     if (used_->count(k)) continue;
     const std::string near = closest_match(k, known);
     throw ConfigError(locate(it->first.Mark(), dotted(k)) + ": unknown key '" + dotted(k) + "'" +
-                      (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
+                      (near.empty() ? std::string() : " (did you mean '" + dotted(near) + "'?)"));
   }
 }
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <variant>
 
+#include "core/vec.hpp"
+
 namespace geosph {
 
 // The seed paper's cubic spline: sigma_D {2/3 - s^2 + s^3/2 (s<1); (2-s)^3/6 (s<2)}, s = r/h.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <set>
+#include <sstream>
 
 #include "boundaries/crossing_monitor.hpp"
 #include "boundaries/wall_geometry.hpp"
@@ -27,6 +28,20 @@ std::string case_text(const Config& root) {
 
 namespace {
 
+// Lattices fill a box exactly only when each side is a whole number of spacings.
+template <int D>
+void check_whole_spacings(const Config& c, const std::string& key, const Vec<D>& lo, const Vec<D>& hi, double dx) {
+  for (int d = 0; d < D; ++d) {
+    const double n = (hi[d] - lo[d]) / dx;
+    if (std::fabs(n - std::round(n)) > 1e-6 * std::max(1.0, n)) {
+      std::ostringstream os;
+      os << "side " << d << " is " << (hi[d] - lo[d]) << " m, " << n
+         << " spacings of dx = " << dx << "; make it a whole number of spacings";
+      c.fail(key, os.str());
+    }
+  }
+}
+
 template <int D>
 struct Geometry {
   std::vector<WallPoint<D>> points;
@@ -44,6 +59,7 @@ Geometry<D> wall_geometry(const Config& wc, double dx, int layers) {
     const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
     for (int d = 0; d < D; ++d)
       if (!(hi[d] > lo[d])) b.fail("max", "must be above min on every axis");
+    check_whole_spacings<D>(b, "max", lo, hi, dx);
     std::vector<int> open;
     const char* faces[6] = {"left", "right", "bottom", "top", "front", "back"};
     std::vector<std::string> allowed;
@@ -180,6 +196,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
       for (int d = 0; d < D; ++d)
         if (!(hi[d] - lo[d] >= dx)) b.fail("max", "must be at least one spacing above min on every axis");
+      check_whole_spacings<D>(b, "max", lo, hi, dx);
       const Vec<D> v = b.vec<D>("velocity", Vec<D>::Zero());
       b.done();
       for (const auto& x : lattice_box<D>(lo, hi, dx)) {

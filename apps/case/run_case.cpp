@@ -79,7 +79,7 @@ CaseOutcome run_case(const CaseRequest& rq) {
 namespace {
 template <class R>
 void describe(std::ostringstream& os, const R& reg) {
-  os << reg.family() << "s:\n";
+  os << "[" << reg.family() << "]\n";
   for (const auto& [key, e] : reg.entries()) {
     os << "  " << key << (e.description.empty() ? "" : "  -- " + e.description) << "\n";
     for (const auto& p : e.params) {

@@ -5,7 +5,7 @@ name: dam_break
 dimension: 2
 description: Martin & Moyce dam break, a = 0.5 m, H = 2a = 1 m
 particles:
-  dx: 0.02          # H/dx = 50; run with --set particles.dx=0.04 / 0.01 for H/dx = 25 / 100
+  dx: 0.02          # H/dx = 50; run with --set particles.dx=0.0416666666667 / 0.01 for H/dx = 24 / 100
 kernel:
   model: cubic_spline
   h_over_dx: 1.3
@@ -32,10 +32,11 @@ walls:
   - name: tank
     model: dummy
     layers: 3
-    box: {min: [0, 0], max: [5.0, 1.6], open: [top]}
+    box: {min: [0, 0], max: [5.0, 1.5], open: [top]}
 probes:
   - {name: front, model: front, layer: water, axis: x, origin: 0.0}
   - {name: volume, model: volume, layer: water}
+  - {name: escaped, model: outside_count, layer: water, min: [0, 0], max: [5.0, 1.5]}
 results:
   # time_scale = sqrt(2 g / a) = 6.2642, value_scale = 1 / a = 2.
   - name: front_rms_T_below_3

@@ -19,7 +19,7 @@ output:
   probe_interval: 0.05
 water:
   density: 1000
-  eos: {model: tait, sound_speed: 31.3}   # 10 sqrt(g H)
+  eos: {model: tait, sound_speed: 35.0}   # > 10 sqrt(g H): density varies < 1 %
   viscosity: {alpha: 0.02}
   xsph: 0.001
   density_diffusion: 0.1
@@ -37,6 +37,7 @@ probes:
   - {name: density_variation, model: density_variation, layer: water}
   - {name: volume, model: volume, layer: water}
   - {name: level, model: surface_height, layer: water, at: [0.5]}
+  - {name: escaped, model: outside_count, layer: water, min: [0, 0], max: [1, 1.4]}
 results:
   - {name: p_bottom_drift_after_2s, model: range, probe: p_bottom, from: 2.0}
   - {name: volume_error, model: relative_change, probe: volume}

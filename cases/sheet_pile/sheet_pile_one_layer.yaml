@@ -44,6 +44,7 @@ probes:
   - {name: level_left, model: surface_height, layer: water, at: [0.49]}
   - {name: level_right, model: surface_height, layer: water, at: [1.51]}
   - {name: volume, model: volume, layer: water}
+  - {name: escaped, model: outside_count, layer: water, min: [0, 0], max: [2.0, 1.2]}
 results:
   - {name: level_difference, model: difference, of: [level_left, level_right]}
   - {name: volume_error, model: relative_change, probe: volume}

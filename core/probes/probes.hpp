@@ -137,3 +137,30 @@ class DensityVariationProbe final : public Probe<D> {
 };
 
 }  // namespace geosph
+
+namespace geosph {
+
+// Number of particles of a layer outside a box (e.g. the tank): any is a leak through a wall.
+template <int D>
+class OutsideCountProbe final : public Probe<D> {
+ public:
+  OutsideCountProbe(std::string name, std::size_t layer, Vec<D> lo, Vec<D> hi)
+      : Probe<D>(std::move(name)), layer_(layer), lo_(lo), hi_(hi) {}
+  double sample(const World<D>& w) const override {
+    const auto& L = w.layers[layer_];
+    double n = 0;
+    for (std::size_t i = 0; i < L.owned(); ++i)
+      for (int d = 0; d < D; ++d)
+        if (L.x[i][d] < lo_[d] || L.x[i][d] > hi_[d]) {
+          n += 1;
+          break;
+        }
+    return n;
+  }
+
+ private:
+  std::size_t layer_;
+  Vec<D> lo_, hi_;
+};
+
+}  // namespace geosph

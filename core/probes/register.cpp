@@ -59,6 +59,13 @@ void register_probes(ProbeRegistry<D>& r) {
     return std::make_unique<DensityVariationProbe<D>>(c.string("name"), layer, rho);
   }, {{"density", "kg/m^3", 1000.0, 0.0, 1e300, "reference density"}},
         "largest |rho / rho0 - 1| over a layer");
+  r.add("outside_count", [](const Config& c, const World<D>& w) -> Ptr {
+    const auto layer = probe_layer(c, w);
+    const Vec<D> lo = c.vec<D>("min"), hi = c.vec<D>("max");
+    return std::make_unique<OutsideCountProbe<D>>(c.string("name"), layer, lo, hi);
+  }, {{"min", "m", NAN, -1e300, 1e300, "box corner (D numbers)"},
+      {"max", "m", NAN, -1e300, 1e300, "box corner (D numbers)"}},
+        "number of particles of a layer outside a box: leaks through walls");
 }
 
 template void register_probes<2>(ProbeRegistry<2>&);

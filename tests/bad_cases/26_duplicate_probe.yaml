@@ -1,0 +1,13 @@
+# expect: two probes named 'p'
+name: bad
+particles: {dx: 0.05}
+time: {end: 0.1}
+water:
+  eos: {model: tait, sound_speed: 20}
+  blocks:
+    - {min: [0, 0], max: [0.5, 0.5]}
+walls:
+  - {name: tank, model: dummy, layers: 3, box: {min: [0, 0], max: [1, 1], open: [top]}}
+probes:
+  - {name: p, model: pressure, layer: water, at: [0.2, 0.1]}
+  - {name: p, model: volume, layer: water}

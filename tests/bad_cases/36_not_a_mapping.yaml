@@ -1,0 +1,3 @@
+# expect: a case file must be a mapping
+- just
+- a list

@@ -1,0 +1,101 @@
+// What a run leaves behind: names and formats other tools read, and the command line's contract.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "apps/case/run_case.hpp"
+
+using namespace geosph;
+namespace fs = std::filesystem;
+
+namespace {
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+const std::string sheet_pile = std::string(GEOSPH_SOURCE_DIR) + "/cases/sheet_pile/sheet_pile.yaml";
+}  // namespace
+
+TEST(Outputs, RunWritesParaViewHdf5ProbesAndSummary) {
+  CaseRequest rq;
+  rq.file = sheet_pile;
+  rq.overrides = {"particles.dx=0.04", "time.end=0.2", "output.frame_interval=0.1"};
+  rq.out_dir = (fs::path(testing::TempDir()) / "geosph_outputs").string();
+  rq.quiet = true;
+  fs::remove_all(rq.out_dir);
+  const auto out = run_case(rq);
+  const fs::path d(rq.out_dir);
+  EXPECT_TRUE(fs::exists(d / "sheet_pile.pvd"));
+  EXPECT_TRUE(fs::exists(d / "sheet_pile.h5"));
+  EXPECT_TRUE(fs::exists(d / "sheet_pile_water_00000.vtp"));
+  EXPECT_TRUE(fs::exists(d / "sheet_pile_pile_00002.vtp"));
+  EXPECT_TRUE(fs::exists(d / "sheet_pile.resolved.yaml"));
+  for (const auto& e : fs::directory_iterator(d))
+    EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
+  const std::string pvd = read(d / "sheet_pile.pvd");
+  EXPECT_NE(pvd.find("<DataSet timestep=\"0\" part=\"0\" file=\"sheet_pile_water_00000.vtp\"/>"), std::string::npos);
+  const std::string csv = read(d / "probes.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,level_left,level_right,volume,escaped");
+  const std::string summary = read(d / "summary.json");
+  for (const char* key : {"\"particles\"", "\"steps\"", "\"wall_seconds\"", "\"particle_steps_per_second\"",
+                          "\"results\"", "\"level_difference\"", "\"pile_crossings\""})
+    EXPECT_NE(summary.find(key), std::string::npos) << key;
+  EXPECT_GT(out.report.steps, 0u);
+  const std::string resolved = read(d / "sheet_pile.resolved.yaml");
+  EXPECT_NE(resolved.find("particles.dx: 0.04"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("water.xsph: 0.001"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("time.sort_interval: 25  # default"), std::string::npos) << resolved;
+}
+
+TEST(Outputs, ResultsDoNotDependOnTheThreadCount) {
+  auto final_state = [](int threads) {
+    CaseRequest rq;
+    rq.file = sheet_pile;
+    rq.overrides = {"particles.dx=0.04", "time.end=0.3", "output.vtk=false", "output.hdf5=false"};
+    rq.out_dir = (fs::path(testing::TempDir()) / ("geosph_threads_" + std::to_string(threads))).string();
+    rq.quiet = true;
+    rq.threads = threads;
+    return run_case(rq);
+  };
+  const auto one = final_state(1), two = final_state(2);
+  EXPECT_EQ(one.report.steps, two.report.steps);
+  for (const auto& [k, v] : one.results) EXPECT_EQ(v, two.results.at(k)) << k;
+  EXPECT_EQ(read(fs::path(one.out_dir) / "probes.csv"), read(fs::path(two.out_dir) / "probes.csv"));
+}
+
+TEST(CommandLine, ExitCodesAndMessages) {
+  const std::string geosph = GEOSPH_BINARY;
+  const std::string log = (fs::path(testing::TempDir()) / "geosph_cli.log").string();
+  auto run = [&](const std::string& args) {
+    const int rc = std::system((geosph + " " + args + " > " + log + " 2>&1").c_str());
+    return WEXITSTATUS(rc);
+  };
+  EXPECT_EQ(run("models"), 0);
+  EXPECT_NE(read(log).find("tait"), std::string::npos);
+  EXPECT_EQ(run("check " + sheet_pile), 0);
+  EXPECT_EQ(run("check " + sheet_pile + " --set particles.dx=-1"), 2);
+  EXPECT_NE(read(log).find("--set particles.dx: key 'particles.dx': expected a number > 0"), std::string::npos)
+      << read(log);
+  EXPECT_EQ(run("run"), 2);
+  EXPECT_EQ(run("frobnicate"), 2);
+  EXPECT_EQ(run("run " + sheet_pile + " --threads zero"), 2);
+  EXPECT_EQ(run("run /nonexistent.yaml"), 2);
+  EXPECT_NE(read(log).find("/nonexistent.yaml: cannot open the case file"), std::string::npos);
+  const std::string out = (fs::path(testing::TempDir()) / "geosph_cli_run").string();
+  EXPECT_EQ(run("run " + sheet_pile + " --quiet --out " + out +
+                " --set particles.dx=0.04 --set time.end=0.05 --set output.vtk=false"),
+            0);
+  EXPECT_EQ(read(log), "");  // --quiet prints nothing
+  EXPECT_TRUE(fs::exists(fs::path(out) / "summary.json"));
+  // A run that blows up stops with a message naming the particle, and exits 1.
+  EXPECT_EQ(run("run " + sheet_pile + " --quiet --out " + out +
+                " --set particles.dx=0.04 --set time.end=1 --set time.cfl=0.99 --set time.dt_max=0.01"
+                " --set water.eos.sound_speed=3"),
+            1);
+  EXPECT_NE(read(log).find("run stopped: step"), std::string::npos) << read(log);
+}
