@@ -67,3 +67,7 @@ if(GEOSPH_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+add_executable(geosph-bench apps/bench/main.cpp)
+target_link_libraries(geosph-bench PRIVATE geosph_case)
+set_target_properties(geosph-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -32,6 +32,10 @@ int case_dimension(const Config& root);
 template <int D>
 std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& registries);
 
+// The registries filled with every built-in model, made once.
+template <int D>
+const Registries<D>& builtin_registries();
+
 // Text of the resolved case: every key and the value used, defaults marked.
 std::string resolved_text(const Config& root);
 std::string case_text(const Config& root);
