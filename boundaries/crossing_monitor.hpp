@@ -5,6 +5,8 @@
 #include <atomic>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/world.hpp"
 
@@ -12,8 +14,8 @@ namespace geosph {
 
 class CrossingMonitor final : public Component<2> {
  public:
-  CrossingMonitor(std::string wall, std::size_t fluid_layer, Vec<2> from, Vec<2> to)
-      : wall_(std::move(wall)), fluid_(fluid_layer), a_(from), b_(to) {}
+  CrossingMonitor(std::string wall, std::size_t fluid_layer, std::vector<std::pair<Vec<2>, Vec<2>>> segments)
+      : wall_(std::move(wall)), fluid_(fluid_layer), segments_(std::move(segments)) {}
 
   std::string name() const override { return wall_ + " crossing monitor"; }
   long crossings() const { return crossings_; }
@@ -32,7 +34,11 @@ class CrossingMonitor final : public Component<2> {
     long count = 0;
 #pragma omp parallel for schedule(static) reduction(+ : count)
     for (std::size_t i = 0; i < L.owned(); ++i)
-      if (segments_cross(prev[i], L.x[i], a_, b_)) ++count;
+      for (const auto& [a, b] : segments_)
+        if (segments_cross(prev[i], L.x[i], a, b)) {
+          ++count;
+          break;
+        }
     crossings_ += count;
   }
 
@@ -46,7 +52,7 @@ class CrossingMonitor final : public Component<2> {
  private:
   std::string wall_;
   std::size_t fluid_;
-  Vec<2> a_, b_;
+  std::vector<std::pair<Vec<2>, Vec<2>>> segments_;
   long crossings_ = 0;
 };
 

@@ -97,3 +97,21 @@ TEST(Config, MissingFileIsAClearError) {
     EXPECT_STREQ(e.what(), "/nonexistent/case.yaml: cannot open the case file");
   }
 }
+
+TEST(Geometry, PolylineWallBuildsWithSharedCornersOnce) {
+  const std::string file = (fs::path(testing::TempDir()) / "geosph_polyline.yaml").string();
+  {
+    std::ofstream out(file);
+    out << "name: poly\nparticles: {dx: 0.05}\ntime: {end: 0.01}\n"
+           "water:\n  eos: {model: tait, sound_speed: 20}\n  blocks:\n    - {min: [0, 0], max: [0.5, 0.5]}\n"
+           "walls:\n  - {name: tank, box: {min: [0, 0], max: [1, 1], open: [top]}}\n"
+           "  - {name: step, layers: 1, polyline: {points: [[0.6, 0.3], [0.8, 0.3], [0.8, 0.6]]}}\n";
+  }
+  CaseRequest rq;
+  rq.file = file;
+  rq.out_dir = (fs::path(testing::TempDir()) / "geosph_polyline").string();
+  rq.quiet = true;
+  const auto out = run_case(rq);
+  EXPECT_EQ(out.results.count("step_crossings"), 1u);
+  EXPECT_EQ(out.results.at("step_crossings"), 0.0);
+}

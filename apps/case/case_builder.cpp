@@ -45,15 +45,15 @@ void check_whole_spacings(const Config& c, const std::string& key, const Vec<D>&
 template <int D>
 struct Geometry {
   std::vector<WallPoint<D>> points;
-  bool segment = false;
-  Vec<2> from = Vec<2>::Zero(), to = Vec<2>::Zero();
+  std::vector<std::pair<Vec<2>, Vec<2>>> segments;  // thin walls' centre lines (2D)
 };
 
 template <int D>
 Geometry<D> wall_geometry(const Config& wc, double dx, int layers) {
   Geometry<D> g;
-  const bool box = wc.has("box"), seg = wc.has("segment");
-  if (box == seg) wc.fail_here("give exactly one geometry: box: {min, max} or segment: {from, to}");
+  const bool box = wc.has("box"), seg = wc.has("segment"), poly = wc.has("polyline");
+  if (int(box) + int(seg) + int(poly) != 1)
+    wc.fail_here("give exactly one geometry: box: {min, max}, segment: {from, to} or polyline: {points}");
   if (box) {
     const Config b = wc.child("box");
     const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
@@ -86,16 +86,29 @@ Geometry<D> wall_geometry(const Config& wc, double dx, int layers) {
     b.done();
     g.points = box_wall<D>(lo, hi, dx, layers, open);
   } else {
-    const Config s = wc.child("segment");
+    const Config s = wc.child(seg ? "segment" : "polyline");
     if constexpr (D != 2) {
-      s.fail_here("segment walls are two-dimensional; use a box in 3D");
+      s.fail_here(std::string(seg ? "segment" : "polyline") + " walls are two-dimensional; use a box in 3D");
     } else {
-      g.from = s.vec<2>("from");
-      g.to = s.vec<2>("to");
-      if ((g.to - g.from).norm() < dx) s.fail("to", "the segment must be at least one spacing long");
+      std::vector<Vec<2>> corners;
+      if (seg) {
+        corners = {s.vec<2>("from"), s.vec<2>("to")};
+      } else {
+        for (const auto& row : s.table("points", 2)) corners.emplace_back(row[0], row[1]);
+        if (corners.size() < 2) s.fail("points", "a polyline needs at least two points");
+      }
       s.done();
-      g.points = segment_wall(g.from, g.to, dx, layers);
-      g.segment = true;
+      for (std::size_t k = 0; k + 1 < corners.size(); ++k) {
+        if ((corners[k + 1] - corners[k]).norm() < dx)
+          s.fail(seg ? "to" : "points", "each segment must be at least one spacing long");
+        // A corner shared by two segments gets its particles once.
+        for (const auto& p : segment_wall(corners[k], corners[k + 1], dx, layers)) {
+          bool duplicate = false;
+          for (const auto& q : g.points) duplicate = duplicate || (q.x - p.x).norm() < 0.5 * dx;
+          if (!duplicate) g.points.push_back(p);
+        }
+        g.segments.emplace_back(corners[k], corners[k + 1]);
+      }
     }
   }
   return g;
@@ -214,7 +227,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   std::set<std::string> names{"water"};
   struct Thin {
     std::string name;
-    Vec<2> from, to;
+    std::vector<std::pair<Vec<2>, Vec<2>>> segments;
   };
   std::vector<Thin> thin_walls;
   for (const auto& wc : root.list("walls")) {
@@ -236,7 +249,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     WallContext<D> ctx{sim, l, water.get(), dx};
     reg.walls.create(model, wc, ctx);
     wc.done();
-    if (geo.segment) thin_walls.push_back({name, geo.from, geo.to});
+    if (!geo.segments.empty()) thin_walls.push_back({name, geo.segments});
   }
 
   if (water) {
@@ -256,7 +269,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     sim.components.push_back(std::move(water));
     if constexpr (D == 2) {
       for (const auto& t : thin_walls) {
-        auto mon = std::make_unique<CrossingMonitor>(t.name, wl, t.from, t.to);
+        auto mon = std::make_unique<CrossingMonitor>(t.name, wl, t.segments);
         const CrossingMonitor* m = mon.get();
         cs->counters.push_back({t.name + "_crossings", [m] { return static_cast<double>(m->crossings()); }});
         sim.components.push_back(std::move(mon));

@@ -55,7 +55,11 @@ class WaterPhase final : public Component<D>, public FluidLayer {
     const double h = kernel_h(w.kernel);
     const double dt_cfl = h / (c_max_ + std::sqrt(v2));
     const double dt_force = a2 > 0.0 ? std::sqrt(h / std::sqrt(a2)) : dt_cfl;
-    return std::min(dt_cfl, dt_force);
+    // Artificial viscosity acts as nu = alpha c h / (2 (D + 2)); explicit diffusion needs
+    // dt < h^2 / (2 D nu) with a margin.
+    const double nu = params_.alpha * c_max_ * h / (2.0 * (D + 2));
+    const double dt_visc = nu > 0.0 ? 0.25 * h * h / (D * nu) : dt_cfl;
+    return std::min({dt_cfl, dt_force, dt_visc});
   }
 
  private:
