@@ -34,9 +34,10 @@ walls:
     layers: 3
     box: {min: [0, 0], max: [5.0, 1.5], open: [top]}
 probes:
+  # escaped: particles whose centre has passed the first row of wall particles
   - {name: front, model: front, layer: water, axis: x, origin: 0.0}
   - {name: volume, model: volume, layer: water}
-  - {name: escaped, model: outside_count, layer: water, min: [0, 0], max: [5.0, 1.5]}
+  - {name: escaped, model: outside_count, layer: water, min: [0, 0], max: [5.0, 1.5], margin_spacings: 0.5}
 results:
   # time_scale = sqrt(2 g / a) = 6.2642, value_scale = 1 / a = 2.
   - name: front_rms_T_below_3

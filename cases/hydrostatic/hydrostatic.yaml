@@ -32,12 +32,13 @@ walls:
     layers: 3
     box: {min: [0, 0], max: [1, 1.4], open: [top]}
 probes:
+  # escaped: particles whose centre has passed the first row of wall particles
   - {name: pressure_l2_error, model: hydrostatic_error, layer: water, surface: 1.0}
   - {name: p_bottom, model: pressure, layer: water, at: [0.5, 0.05]}
   - {name: density_variation, model: density_variation, layer: water}
   - {name: volume, model: volume, layer: water}
   - {name: level, model: surface_height, layer: water, at: [0.5]}
-  - {name: escaped, model: outside_count, layer: water, min: [0, 0], max: [1, 1.4]}
+  - {name: escaped, model: outside_count, layer: water, min: [0, 0], max: [1, 1.4], margin_spacings: 0.5}
 results:
   - {name: p_bottom_drift_after_2s, model: range, probe: p_bottom, from: 2.0}
   - {name: volume_error, model: relative_change, probe: volume}

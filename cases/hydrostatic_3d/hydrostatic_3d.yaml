@@ -31,10 +31,11 @@ walls:
     layers: 3
     box: {min: [0, 0, 0], max: [0.3, 0.3, 0.6], open: [top]}
 probes:
+  # escaped: particles whose centre has passed the first row of wall particles
   - {name: pressure_l2_error, model: hydrostatic_error, layer: water, surface: 0.4}
   - {name: density_variation, model: density_variation, layer: water}
   - {name: volume, model: volume, layer: water}
-  - {name: escaped, model: outside_count, layer: water, min: [0, 0, 0], max: [0.3, 0.3, 0.6]}
+  - {name: escaped, model: outside_count, layer: water, min: [0, 0, 0], max: [0.3, 0.3, 0.6], margin_spacings: 0.5}
 results:
   - {name: max_l2_error_after_1s, model: range, probe: pressure_l2_error, from: 1.0}
   - {name: volume_error, model: relative_change, probe: volume}

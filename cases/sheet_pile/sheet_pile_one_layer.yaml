@@ -41,10 +41,11 @@ walls:
     layers: 1
     segment: {from: [0.99, 0.2], to: [0.99, 1.2]}
 probes:
+  # escaped: particles whose centre has passed the first row of wall particles
   - {name: level_left, model: surface_height, layer: water, at: [0.49]}
   - {name: level_right, model: surface_height, layer: water, at: [1.51]}
   - {name: volume, model: volume, layer: water}
-  - {name: escaped, model: outside_count, layer: water, min: [0, 0], max: [2.0, 1.2]}
+  - {name: escaped, model: outside_count, layer: water, min: [0, 0], max: [2.0, 1.2], margin_spacings: 0.5}
 results:
   - {name: level_difference, model: difference, of: [level_left, level_right]}
   - {name: volume_error, model: relative_change, probe: volume}

@@ -61,10 +61,12 @@ void register_probes(ProbeRegistry<D>& r) {
         "largest |rho / rho0 - 1| over a layer");
   r.add("outside_count", [](const Config& c, const World<D>& w) -> Ptr {
     const auto layer = probe_layer(c, w);
-    const Vec<D> lo = c.vec<D>("min"), hi = c.vec<D>("max");
+    const double margin = c.number("margin_spacings", 0.0, Range::non_negative()) * w.dx;
+    const Vec<D> lo = c.vec<D>("min") - Vec<D>::Constant(margin), hi = c.vec<D>("max") + Vec<D>::Constant(margin);
     return std::make_unique<OutsideCountProbe<D>>(c.string("name"), layer, lo, hi);
   }, {{"min", "m", NAN, -1e300, 1e300, "box corner (D numbers)"},
-      {"max", "m", NAN, -1e300, 1e300, "box corner (D numbers)"}},
+      {"max", "m", NAN, -1e300, 1e300, "box corner (D numbers)"},
+      {"margin_spacings", "dx", 0.0, 0.0, 1e300, "the box grows by this many spacings (0.5: the first wall row)"}},
         "number of particles of a layer outside a box: leaks through walls");
 }
 
