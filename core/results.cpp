@@ -59,6 +59,23 @@ class ValueRange final : public Result {
   double from_;
 };
 
+// Largest value of a probe from a time on (e.g. the worst pressure error after settling).
+class Maximum final : public Result {
+ public:
+  Maximum(std::string n, std::string p, double from) : Result(std::move(n)), p_(p), from_(from) {}
+  double evaluate(const ProbeSeries& s) const override {
+    const auto& v = s.of(p_);
+    double hi = -INFINITY;
+    for (std::size_t k = 0; k < s.t.size(); ++k)
+      if (s.t[k] >= from_) hi = std::max(hi, v[k]);
+    return std::isfinite(hi) ? hi : NAN;
+  }
+
+ private:
+  std::string p_;
+  double from_;
+};
+
 // RMS of the relative difference to a reference table, in scaled time and value
 // (T = t * time_scale, Z = value * value_scale), over reference points with T <= until.
 class ReferenceRms final : public Result {
@@ -114,6 +131,13 @@ void register_results(ResultRegistry& r) {
     c.done();
     return std::make_unique<ValueRange>(n, p, from);
   }, {}, "max - min of a probe for t >= from; keys: probe, from");
+  r.add("maximum", [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+    c.string("model");
+    auto n = c.string("name");
+    auto p = probe_name(c, "probe", probes);
+    const double from = c.number("from", 0.0, geosph::Range::non_negative());
+    return std::make_unique<Maximum>(n, p, from);
+  }, {}, "largest value of a probe for t >= from; keys: probe, from");
   r.add("reference_rms", [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
     c.string("model");
     auto n = c.string("name");

@@ -42,4 +42,4 @@ probes:
 results:
   - {name: p_bottom_drift_after_2s, model: range, probe: p_bottom, from: 2.0}
   - {name: volume_error, model: relative_change, probe: volume}
-  - {name: max_l2_error_after_2s, model: range, probe: pressure_l2_error, from: 2.0}
+  - {name: max_l2_error_after_2s, model: maximum, probe: pressure_l2_error, from: 2.0}

@@ -37,5 +37,5 @@ probes:
   - {name: volume, model: volume, layer: water}
   - {name: escaped, model: outside_count, layer: water, min: [0, 0, 0], max: [0.3, 0.3, 0.6], margin_spacings: 0.5}
 results:
-  - {name: max_l2_error_after_1s, model: range, probe: pressure_l2_error, from: 1.0}
+  - {name: max_l2_error_after_1s, model: maximum, probe: pressure_l2_error, from: 1.0}
   - {name: volume_error, model: relative_change, probe: volume}
