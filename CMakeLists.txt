@@ -40,7 +40,8 @@ add_library(geosph_core
   core/results.cpp
   core/probes/register.cpp
   core/io/vtk_writer.cpp
-  core/io/hdf5_writer.cpp)
+  core/io/hdf5_writer.cpp
+  core/io/checkpoint.cpp)
 target_include_directories(geosph_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(geosph_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(geosph_core PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} geosph_warnings

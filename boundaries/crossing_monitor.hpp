@@ -42,6 +42,12 @@ class CrossingMonitor final : public Component<2> {
     crossings_ += count;
   }
 
+  void save_state(StateMap& s) const override { s["crossings." + wall_] = {static_cast<double>(crossings_)}; }
+  void load_state(const StateMap& s) override {
+    const auto it = s.find("crossings." + wall_);
+    if (it != s.end() && !it->second.empty()) crossings_ = static_cast<long>(it->second[0]);
+  }
+
   static bool segments_cross(const Vec<2>& p, const Vec<2>& q, const Vec<2>& a, const Vec<2>& b) {
     auto cross = [](const Vec<2>& u, const Vec<2>& v) { return u[0] * v[1] - u[1] * v[0]; };
     const double d1 = cross(b - a, p - a), d2 = cross(b - a, q - a);

@@ -1,10 +1,13 @@
-// Runs a simulation to its end time: probes to probes.csv, frames to .vtp/.pvd and .h5, a
-// progress line, and a last frame for inspection when the run blows up.
+// Runs a simulation to its end time: probes to probes.csv, frames to .vtp/.pvd and .h5,
+// checkpoints at an interval and on SIGINT/SIGTERM, restarts from a checkpoint, a progress
+// line, and a last frame for inspection when the run blows up.
 #pragma once
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "core/io/atomic_file.hpp"
+#include "core/io/checkpoint.hpp"
 #include "core/io/hdf5_writer.hpp"
 #include "core/io/vtk_writer.hpp"
 #include "core/probes/probe.hpp"
@@ -31,20 +36,35 @@ struct RunOptions {
   double end_time = 1.0;
   double frame_interval = 0.1;
   double probe_interval = 0.01;
+  double checkpoint_interval = 0.0;  // 0: only at the end and on a signal
+  int checkpoints_kept = 3;
   bool vtk = true;
   bool hdf5 = true;
   bool quiet = false;
   double progress_seconds = 10.0;  // a plain line this often when not on a terminal
+  std::string restart_file;        // continue from this checkpoint
 };
 
 struct RunReport {
-  std::size_t steps = 0;
+  std::size_t steps = 0;           // steps of the whole run, restarts included
+  std::size_t steps_this_run = 0;  // steps taken by this invocation
   double wall_seconds = 0.0;
   std::size_t particles = 0;
-  double particle_steps = 0.0;  // sum over steps of the moving particles
   ProbeSeries series;
   int frames = 0;
+  std::string last_checkpoint;
 };
+
+// Thrown after a SIGINT or SIGTERM once the state is saved.
+class Interrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+namespace detail {
+inline volatile std::sig_atomic_t stop_signal = 0;
+inline void on_signal(int sig) { stop_signal = sig; }
+}  // namespace detail
 
 template <int D>
 class Runner {
@@ -55,44 +75,65 @@ class Runner {
   RunReport run() {
     namespace fs = std::filesystem;
     fs::create_directories(opt_.out_dir);
-    const std::string base = (fs::path(opt_.out_dir) / opt_.case_name).string();
-    if (opt_.vtk) pvd_.emplace(base + ".pvd");
-    if (opt_.hdf5) h5_ = std::make_unique<Hdf5Writer>(base + ".h5", opt_.case_text, opt_.resolved_text, D);
-    csv_.open((fs::path(opt_.out_dir) / "probes.csv").string(), std::ios::trunc);
-    csv_ << "t";
-    for (const auto& p : probes_) {
-      csv_ << "," << p->name();
-      report_.series.names.push_back(p->name());
-    }
-    csv_ << "\n";
+    base_ = (fs::path(opt_.out_dir) / opt_.case_name).string();
+    for (const auto& p : probes_) report_.series.names.push_back(p->name());
     report_.series.values.resize(probes_.size());
-
-    const auto start = std::chrono::steady_clock::now();
     auto& w = sim_.world;
     report_.particles = w.particle_count();
-    std::size_t moving = 0;
-    for (std::size_t l = 0; l < w.layers.size(); ++l)
-      if (w.integrated[l]) moving += w.layers[l].size();
-    sim_.initialize();
-    sample();
-    frame();
-    double next_probe = opt_.probe_interval, next_frame = opt_.frame_interval;
+    const bool restart = !opt_.restart_file.empty();
+    if (restart) {
+      resume();
+    } else {
+      start_outputs();
+      sim_.initialize();
+      sample();
+      frame();
+      next_probe_ = opt_.probe_interval;
+      next_frame_ = opt_.frame_interval;
+      next_checkpoint_ = opt_.checkpoint_interval > 0 ? opt_.checkpoint_interval : INFINITY;
+    }
+
+    const auto start = std::chrono::steady_clock::now();
     last_progress_ = start;
+    t_start_ = w.t;
+    detail::stop_signal = 0;
+    auto old_int = std::signal(SIGINT, detail::on_signal);
+    auto old_term = std::signal(SIGTERM, detail::on_signal);
+    struct Restore {
+      decltype(old_int) i, t;
+      ~Restore() {
+        std::signal(SIGINT, i);
+        std::signal(SIGTERM, t);
+      }
+    } restore{old_int, old_term};
     try {
       while (w.t < opt_.end_time - 1e-12) {
         sim_.step();
-        ++report_.steps;
-        report_.particle_steps += static_cast<double>(moving);
-        if (w.t >= next_probe - 1e-12) {
+        ++report_.steps_this_run;
+        if (w.t >= next_probe_ - 1e-12) {
           sample();
-          while (next_probe <= w.t + 1e-12) next_probe += opt_.probe_interval;
+          while (next_probe_ <= w.t + 1e-12) next_probe_ += opt_.probe_interval;
         }
-        if (w.t >= next_frame - 1e-12) {
+        if (w.t >= next_frame_ - 1e-12) {
           frame();
-          while (next_frame <= w.t + 1e-12) next_frame += opt_.frame_interval;
+          while (next_frame_ <= w.t + 1e-12) next_frame_ += opt_.frame_interval;
+        }
+        if (w.t >= next_checkpoint_ - 1e-12) {
+          while (next_checkpoint_ <= w.t + 1e-12) next_checkpoint_ += opt_.checkpoint_interval;
+          checkpoint();
         }
         progress(start, false);
+        if (detail::stop_signal) {
+          checkpoint();
+          finish();
+          std::ostringstream os;
+          os << "interrupted by signal " << detail::stop_signal << " at step " << w.step << ", t = " << w.t
+             << " s; continue with --restart " << report_.last_checkpoint;
+          throw Interrupted(os.str());
+        }
       }
+    } catch (const Interrupted&) {
+      throw;
     } catch (...) {
       // Keep what the run reached for inspection, then report the failure.
       try {
@@ -104,22 +145,96 @@ class Runner {
       throw;
     }
     if (report_.series.t.empty() || report_.series.t.back() < w.t) sample();
+    checkpoint();
     progress(start, true);
     finish();
-    report_.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report_.steps = w.step;
     return report_;
   }
 
  private:
+  void start_outputs() {
+    if (opt_.vtk) pvd_.emplace(base_ + ".pvd");
+    if (opt_.hdf5) h5_ = std::make_unique<Hdf5Writer>(base_ + ".h5", opt_.case_text, opt_.resolved_text, D);
+    csv_.open(csv_path(), std::ios::trunc);
+    csv_ << header() << "\n";
+  }
+
+  // Restores the world and the schedule from a checkpoint; keeps the earlier outputs up to it.
+  void resume() {
+    auto& w = sim_.world;
+    StateMap state;
+    read_checkpoint<D>(opt_.restart_file, w, state);
+    for (auto& c : sim_.components) c->load_state(state);
+    auto get = [&](const std::string& k, double fallback) {
+      const auto it = state.find(k);
+      return it != state.end() && !it->second.empty() ? it->second[0] : fallback;
+    };
+    next_probe_ = get("runner.next_probe", w.t + opt_.probe_interval);
+    next_frame_ = get("runner.next_frame", w.t + opt_.frame_interval);
+    next_checkpoint_ = opt_.checkpoint_interval > 0 ? get("runner.next_checkpoint", w.t + opt_.checkpoint_interval)
+                                                    : INFINITY;
+    if (!std::isfinite(next_checkpoint_) && opt_.checkpoint_interval > 0)
+      next_checkpoint_ = w.t + opt_.checkpoint_interval;
+    if (state.count("runner.frame_times")) frame_times_ = state["runner.frame_times"];
+    report_.frames = static_cast<int>(frame_times_.size());
+    w.rebuild_neighbours();
+
+    // probes.csv: keep the rows up to the checkpoint, in memory too (for the results).
+    std::vector<std::string> kept;
+    std::ifstream in(csv_path());
+    std::string line;
+    if (in && std::getline(in, line) && line == header()) {
+      while (std::getline(in, line)) {
+        std::stringstream ls(line);
+        std::string cell;
+        std::vector<double> row;
+        while (std::getline(ls, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+        if (row.size() != probes_.size() + 1 || row[0] > w.t + 1e-12) break;
+        report_.series.t.push_back(row[0]);
+        for (std::size_t k = 0; k < probes_.size(); ++k) report_.series.values[k].push_back(row[k + 1]);
+        kept.push_back(line);
+      }
+    }
+    in.close();
+    std::string text = header() + "\n";
+    for (const auto& k : kept) text += k + "\n";
+    write_text_atomically(csv_path(), text);
+    csv_.open(csv_path(), std::ios::app);
+
+    if (opt_.vtk) {
+      pvd_.emplace(base_ + ".pvd");
+      for (std::size_t f = 0; f < frame_times_.size(); ++f)
+        for (std::size_t l = 0; l < w.layers.size(); ++l)
+          pvd_->add(frame_times_[f], static_cast<int>(l), vtp_name(l, static_cast<int>(f)));
+      pvd_->write();
+    }
+    if (opt_.hdf5)
+      h5_ = Hdf5Writer::resume(base_ + ".h5", opt_.case_text, opt_.resolved_text, D, report_.frames);
+  }
+
+  std::string csv_path() const { return (std::filesystem::path(opt_.out_dir) / "probes.csv").string(); }
+  std::string header() const {
+    std::string h = "t";
+    for (const auto& p : probes_) h += "," + p->name();
+    return h;
+  }
+  std::string vtp_name(std::size_t layer, int f) const {
+    std::ostringstream name;
+    name << opt_.case_name << "_" << sim_.world.layers[layer].name() << "_" << std::setw(5) << std::setfill('0') << f
+         << ".vtp";
+    return name.str();
+  }
+
   void sample() {
     auto& w = sim_.world;
     report_.series.t.push_back(w.t);
-    csv_ << std::setprecision(10) << w.t;
+    csv_ << std::setprecision(17) << w.t;
     for (std::size_t k = 0; k < probes_.size(); ++k) {
       const double v = probes_[k]->sample(w);
       report_.series.values[k].push_back(v);
-      csv_ << "," << v;
+      csv_ << "," << std::setprecision(10) << v;
     }
     csv_ << "\n";
     csv_.flush();
@@ -128,16 +243,42 @@ class Runner {
   void frame() {
     auto& w = sim_.world;
     const int f = report_.frames++;
+    frame_times_.push_back(w.t);
     if (pvd_) {
       for (std::size_t l = 0; l < w.layers.size(); ++l) {
-        std::ostringstream name;
-        name << opt_.case_name << "_" << w.layers[l].name() << "_" << std::setw(5) << std::setfill('0') << f << ".vtp";
-        write_vtp<D>((std::filesystem::path(opt_.out_dir) / name.str()).string(), w.layers[l]);
-        pvd_->add(w.t, static_cast<int>(l), name.str());
+        write_vtp<D>((std::filesystem::path(opt_.out_dir) / vtp_name(l, f)).string(), w.layers[l]);
+        pvd_->add(w.t, static_cast<int>(l), vtp_name(l, f));
       }
       pvd_->write();
     }
     if (h5_) h5_->write_frame<D>(w, f);
+  }
+
+  void checkpoint() {
+    namespace fs = std::filesystem;
+    const auto& w = sim_.world;
+    StateMap state;
+    for (const auto& c : sim_.components) c->save_state(state);
+    state["runner.next_probe"] = {next_probe_};
+    state["runner.next_frame"] = {next_frame_};
+    state["runner.next_checkpoint"] = {next_checkpoint_};
+    state["runner.frame_times"] = frame_times_;
+    const fs::path dir = fs::path(opt_.out_dir) / "checkpoints";
+    fs::create_directories(dir);
+    char name[64];
+    std::snprintf(name, sizeof name, "_step%010zu.h5", w.step);
+    const fs::path path = dir / (opt_.case_name + name);
+    write_checkpoint<D>(path.string(), w, state, opt_.case_text);
+    report_.last_checkpoint = path.string();
+    // Keep the newest few.
+    std::vector<fs::path> all;
+    for (const auto& e : fs::directory_iterator(dir)) {
+      const std::string fn = e.path().filename().string();
+      if (fn.rfind(opt_.case_name + "_step", 0) == 0 && e.path().extension() == ".h5") all.push_back(e.path());
+    }
+    std::sort(all.begin(), all.end());
+    for (std::size_t k = 0; k + static_cast<std::size_t>(opt_.checkpoints_kept) < all.size(); ++k)
+      fs::remove(all[k]);
   }
 
   void finish() {
@@ -154,10 +295,12 @@ class Runner {
     last_progress_ = now;
     const auto& w = sim_.world;
     const double elapsed = std::chrono::duration<double>(now - start).count();
-    const double eta = w.t > 0 ? elapsed * (opt_.end_time - w.t) / w.t : 0.0;
-    std::fprintf(stderr, "%sstep %zu  t = %.4g / %.4g s  dt = %.3g s  particles = %zu  ETA %.0f s%s",
-                 tty ? "\r" : "", w.step, w.t, opt_.end_time, w.dt, w.particle_count(), eta,
-                 tty && !last ? "   " : "\n");
+    const double done = w.t - t_start_;
+    const double eta = done > 0 ? elapsed * (opt_.end_time - w.t) / done : 0.0;
+    std::string counts;
+    for (const auto& l : w.layers) counts += " " + l.name() + " " + std::to_string(l.size());
+    std::fprintf(stderr, "%sstep %zu  t = %.4g / %.4g s  dt = %.3g s  particles:%s  ETA %.0f s%s", tty ? "\r" : "",
+                 w.step, w.t, opt_.end_time, w.dt, counts.c_str(), eta, tty && !last ? "   " : "\n");
     std::fflush(stderr);
   }
 
@@ -165,9 +308,13 @@ class Runner {
   const std::vector<std::unique_ptr<Probe<D>>>& probes_;
   RunOptions opt_;
   RunReport report_;
+  std::string base_;
   std::optional<PvdCollection> pvd_;
   std::unique_ptr<Hdf5Writer> h5_;
   std::ofstream csv_;
+  std::vector<double> frame_times_;
+  double next_probe_ = 0.0, next_frame_ = 0.0, next_checkpoint_ = INFINITY;
+  double t_start_ = 0.0;
   std::chrono::steady_clock::time_point last_progress_;
 };
 

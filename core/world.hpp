@@ -2,6 +2,7 @@
 #pragma once
 
 #include <limits>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,10 @@
 #include "core/particles.hpp"
 
 namespace geosph {
+
+// Named lists of numbers that are not particle fields (component counters, the run schedule),
+// carried through checkpoints.
+using StateMap = std::map<std::string, std::vector<double>>;
 
 template <int D>
 struct World {
@@ -62,6 +67,9 @@ class Component {
   // Before and after positions move (monitors, constraints).
   virtual void before_drift(World<D>&) {}
   virtual void after_drift(World<D>&) {}
+  // State kept outside particle fields, for checkpoints and restarts.
+  virtual void save_state(StateMap&) const {}
+  virtual void load_state(const StateMap&) {}
   // The largest stable step this component allows at CFL = 1.
   virtual double max_dt(const World<D>&) const { return std::numeric_limits<double>::infinity(); }
 };

@@ -188,6 +188,9 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   cs->options.frame_interval = oc.number("frame_interval", cs->options.end_time / 50, Range::positive());
   cs->options.probe_interval =
       oc.number("probe_interval", cs->options.frame_interval / 10, Range::positive());
+  cs->options.checkpoint_interval =
+      oc.number("checkpoint_interval", cs->options.end_time / 10, Range::non_negative());
+  cs->options.checkpoints_kept = oc.integer("checkpoints_kept", 3, Range::closed(1, 1000000));
   cs->options.vtk = oc.boolean("vtk", true);
   cs->options.hdf5 = oc.boolean("hdf5", true);
   oc.done();

@@ -37,6 +37,7 @@ CaseOutcome run_dim(const Config& root, const CaseRequest& rq) {
   out.out_dir = rq.out_dir.empty() ? (std::filesystem::path("out") / cs->name).string() : rq.out_dir;
   cs->options.out_dir = out.out_dir;
   cs->options.quiet = rq.quiet;
+  cs->options.restart_file = rq.restart;
   std::filesystem::create_directories(out.out_dir);
   write_text_atomically((std::filesystem::path(out.out_dir) / (cs->name + ".resolved.yaml")).string(),
                         cs->options.resolved_text);
@@ -59,7 +60,10 @@ CaseOutcome run_dim(const Config& root, const CaseRequest& rq) {
   s.set("end_time", cs->sim.world.t);
   s.set("wall_seconds", rep.wall_seconds);
   s.set("particle_steps_per_second",
-        rep.wall_seconds > 0 ? static_cast<double>(rep.particles) * rep.steps / rep.wall_seconds : 0.0);
+        rep.wall_seconds > 0 ? static_cast<double>(rep.particles) * rep.steps_this_run / rep.wall_seconds : 0.0);
+  s.set("steps_this_run", static_cast<double>(rep.steps_this_run));
+  s.set("last_checkpoint", rep.last_checkpoint);
+  if (!rq.restart.empty()) s.set("restarted_from", rq.restart);
   s.set("threads", static_cast<double>(omp_get_max_threads()));
   s.set("frames", static_cast<double>(rep.frames));
   s.set("results", results);

@@ -14,6 +14,7 @@ struct CaseRequest {
   std::vector<std::string> overrides;  // --set KEY=VALUE
   std::string out_dir;                 // empty: out/<case name>
   bool quiet = false;
+  std::string restart;  // checkpoint to continue from
   int threads = 0;  // 0: leave OpenMP's default
 };
 

@@ -7,6 +7,7 @@
 
 #include "apps/case/run_case.hpp"
 #include "core/config.hpp"
+#include "core/runner.hpp"
 #include "core/simulation.hpp"
 
 namespace {
@@ -15,6 +16,7 @@ int usage(int code) {
   std::fprintf(code ? stderr : stdout,
                "usage:\n"
                "  geosph run CASE.yaml [--out DIR] [--threads N] [--quiet] [--set KEY=VALUE ...]\n"
+               "                       [--restart CHECKPOINT.h5]\n"
                "  geosph check CASE.yaml [--set KEY=VALUE ...]\n"
                "  geosph models\n");
   return code;
@@ -57,6 +59,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "geosph: --threads expects a whole number >= 1, got '%s'\n", v.c_str());
         return 2;
       }
+    } else if (a == "--restart") {
+      rq.restart = value("--restart");
     } else if (a == "--quiet") {
       rq.quiet = true;
     } else if (a == "--set") {
@@ -89,6 +93,9 @@ int main(int argc, char** argv) {
   } catch (const geosph::ConfigError& e) {
     std::fprintf(stderr, "geosph: %s\n", e.what());
     return 2;
+  } catch (const geosph::Interrupted& e) {
+    std::fprintf(stderr, "\ngeosph: %s\n", e.what());
+    return 130;
   } catch (const geosph::SimulationError& e) {
     std::fprintf(stderr, "geosph: run stopped: %s\n", e.what());
     return 1;

@@ -67,6 +67,30 @@ Hdf5Writer::Hdf5Writer(std::string path, const std::string& case_text,
   frames_ = H5Gcreate2(file_, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
 }
 
+std::unique_ptr<Hdf5Writer> Hdf5Writer::resume(std::string path, const std::string& case_text,
+                                               const std::string& resolved_case, int dimension,
+                                               int first_frame) {
+  namespace fs = std::filesystem;
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  std::error_code ec;
+  if (fs::exists(path) && !fs::exists(part_name(path))) fs::rename(path, part_name(path), ec);
+  if (!fs::exists(part_name(path)) || H5Fis_hdf5(part_name(path).c_str()) <= 0)
+    return std::make_unique<Hdf5Writer>(path, case_text, resolved_case, dimension);
+  std::unique_ptr<Hdf5Writer> w(new Hdf5Writer());
+  w->path_ = path;
+  w->file_ = H5Fopen(part_name(path).c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (w->file_ < 0) throw std::runtime_error("cannot reopen " + part_name(path));
+  w->frames_ = H5Gopen2(w->file_, "frames", H5P_DEFAULT);
+  if (w->frames_ < 0) throw std::runtime_error(part_name(path) + " has no frames group");
+  for (int f = first_frame;; ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "%06d", f);
+    if (H5Lexists(w->frames_, name, H5P_DEFAULT) <= 0) break;
+    H5Ldelete(w->frames_, name, H5P_DEFAULT);
+  }
+  return w;
+}
+
 Hdf5Writer::~Hdf5Writer() {
   try {
     close();

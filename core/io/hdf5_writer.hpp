@@ -2,6 +2,7 @@
 // The file grows under <name>.part during the run and is renamed when the run ends.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "core/world.hpp"
@@ -12,6 +13,11 @@ class Hdf5Writer {
  public:
   Hdf5Writer(std::string path, const std::string& case_text, const std::string& resolved_case,
              int dimension);
+  // Reopens the file of an earlier run (finished or not) and drops its frames from `first_frame`
+  // on, so a restart appends where its checkpoint was taken. Starts a new file when none exists.
+  static std::unique_ptr<Hdf5Writer> resume(std::string path, const std::string& case_text,
+                                            const std::string& resolved_case, int dimension,
+                                            int first_frame);
   ~Hdf5Writer();
   Hdf5Writer(const Hdf5Writer&) = delete;
   Hdf5Writer& operator=(const Hdf5Writer&) = delete;
@@ -21,6 +27,7 @@ class Hdf5Writer {
   void close();  // flushes and renames into place
 
  private:
+  Hdf5Writer() = default;
   std::string path_;
   long file_ = -1;
   long frames_ = -1;

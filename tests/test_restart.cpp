@@ -1,0 +1,160 @@
+// Runs are never lost: a restart from a checkpoint ends with the same particle state as the
+// uninterrupted run, bit for bit with the same thread count, and so does a run killed mid-write.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "apps/case/case_builder.hpp"
+#include "apps/case/run_case.hpp"
+#include "core/io/checkpoint.hpp"
+
+using namespace geosph;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string sheet_pile = std::string(GEOSPH_SOURCE_DIR) + "/cases/sheet_pile/sheet_pile.yaml";
+const std::vector<std::string> coarse = {"particles.dx=0.04", "output.frame_interval=0.1",
+                                         "output.checkpoint_interval=0.2", "output.checkpoints_kept=10"};
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<fs::path> checkpoints(const std::string& out) {
+  std::vector<fs::path> all;
+  for (const auto& e : fs::directory_iterator(fs::path(out) / "checkpoints"))
+    if (e.path().extension() == ".h5") all.push_back(e.path());
+  std::sort(all.begin(), all.end());
+  return all;
+}
+
+// The world of the sheet-pile case filled from a checkpoint.
+World<2> load(const fs::path& checkpoint) {
+  const Config root = Config::load_file(sheet_pile, {"particles.dx=0.04"});
+  auto cs = build_case<2>(root, builtin_registries<2>());
+  StateMap state;
+  read_checkpoint<2>(checkpoint.string(), cs->sim.world, state);
+  return std::move(cs->sim.world);
+}
+
+void expect_same_state(const World<2>& a, const World<2>& b) {
+  ASSERT_EQ(a.step, b.step);
+  EXPECT_EQ(a.t, b.t);
+  ASSERT_EQ(a.layers.size(), b.layers.size());
+  for (std::size_t l = 0; l < a.layers.size(); ++l) {
+    const auto &A = a.layers[l], &B = b.layers[l];
+    ASSERT_EQ(A.size(), B.size()) << A.name();
+    for (std::size_t i = 0; i < A.size(); ++i) {
+      ASSERT_EQ(A.id[i], B.id[i]) << A.name() << " " << i;
+      ASSERT_EQ(A.x[i], B.x[i]) << A.name() << " particle " << A.id[i];
+      ASSERT_EQ(A.v[i], B.v[i]) << A.name() << " particle " << A.id[i];
+      ASSERT_EQ(A.rho[i], B.rho[i]) << A.name() << " particle " << A.id[i];
+      ASSERT_EQ(A.p[i], B.p[i]) << A.name() << " particle " << A.id[i];
+    }
+  }
+}
+
+CaseOutcome run(const std::string& out, double end, const std::string& restart = {}) {
+  CaseRequest rq;
+  rq.file = sheet_pile;
+  rq.overrides = coarse;
+  rq.overrides.push_back("time.end=" + std::to_string(end));
+  rq.out_dir = out;
+  rq.quiet = true;
+  rq.threads = 2;
+  rq.restart = restart;
+  return run_case(rq);
+}
+}  // namespace
+
+TEST(Restart, ContinuesBitForBitAndKeepsTheOutputs) {
+  const std::string a = (fs::path(testing::TempDir()) / "geosph_restart_a").string();
+  const std::string b = (fs::path(testing::TempDir()) / "geosph_restart_b").string();
+  fs::remove_all(a);
+  fs::remove_all(b);
+  const auto full = run(a, 0.6);
+  const auto cps = checkpoints(a);
+  ASSERT_GE(cps.size(), 3u);
+  // Restart from the first interval checkpoint, in a copy of the output folder.
+  fs::copy(a, b, fs::copy_options::recursive);
+  const auto resumed = run(b, 0.6, (fs::path(b) / "checkpoints" / cps.front().filename()).string());
+  expect_same_state(load(cps.back()), load(checkpoints(b).back()));
+  EXPECT_EQ(full.report.steps, resumed.report.steps);
+  EXPECT_LT(resumed.report.steps_this_run, full.report.steps_this_run);
+  EXPECT_EQ(read(fs::path(a) / "probes.csv"), read(fs::path(b) / "probes.csv"));
+  EXPECT_EQ(read(fs::path(a) / "sheet_pile.pvd"), read(fs::path(b) / "sheet_pile.pvd"));
+  EXPECT_EQ(full.results.at("pile_crossings"), resumed.results.at("pile_crossings"));
+}
+
+TEST(Restart, WrongCheckpointIsAClearError) {
+  const std::string out = (fs::path(testing::TempDir()) / "geosph_restart_bad").string();
+  fs::create_directories(out);
+  const std::string junk = (fs::path(out) / "junk.h5").string();
+  std::ofstream(junk) << "not hdf5";
+  try {
+    run(out, 0.1, junk);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("not a readable HDF5 checkpoint"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Restart, KilledRunRestartsFromItsLastCheckpoint) {
+  const std::string geosph = GEOSPH_BINARY;
+  const std::string killed = (fs::path(testing::TempDir()) / "geosph_killed").string();
+  const std::string whole = (fs::path(testing::TempDir()) / "geosph_whole").string();
+  fs::remove_all(killed);
+  fs::remove_all(whole);
+  std::string args = " --quiet --threads 2";
+  for (const auto& o : coarse) args += " --set " + o;
+  args += " --set time.end=2.0 --set output.checkpoint_interval=0.05 --set output.frame_interval=0.02";
+  // Kill -9 while it writes frames and checkpoints.
+  // Waits for a few checkpoints, then kills the run wherever it is.
+  const std::string script = "bash -c '" + geosph + " run " + sheet_pile + args + " --out " + killed +
+                             " & pid=$!; for i in $(seq 600); do n=$(ls " + killed +
+                             "/checkpoints/*.h5 2>/dev/null | wc -l); [ $n -ge 4 ] && break; sleep 0.05; done;"
+                             " kill -9 $pid; wait $pid; exit 0'";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  ASSERT_FALSE(fs::exists(fs::path(killed) / "summary.json")) << "the run finished before the kill";
+  // Every checkpoint under its final name is whole (a partial one is only ever a .tmp).
+  const auto cps = checkpoints(killed);
+  ASSERT_FALSE(cps.empty());
+  for (const auto& c : cps) EXPECT_NO_THROW(load(c)) << c;
+  const std::string log = (fs::path(testing::TempDir()) / "geosph_killed.log").string();
+  ASSERT_EQ(std::system((geosph + " run " + sheet_pile + args + " --out " + killed + " --restart " +
+                         cps.back().string() + " > " + log + " 2>&1")
+                            .c_str()),
+            0)
+      << read(log);
+  ASSERT_EQ(std::system((geosph + " run " + sheet_pile + args + " --out " + whole).c_str()), 0);
+  expect_same_state(load(checkpoints(whole).back()), load(checkpoints(killed).back()));
+  EXPECT_EQ(read(fs::path(whole) / "probes.csv"), read(fs::path(killed) / "probes.csv"));
+}
+
+TEST(Restart, InterruptSavesACheckpointAndSaysHowToContinue) {
+  const std::string geosph = GEOSPH_BINARY;
+  const std::string out = (fs::path(testing::TempDir()) / "geosph_sigint").string();
+  const std::string log = (fs::path(testing::TempDir()) / "geosph_sigint.log").string();
+  fs::remove_all(out);
+  const std::string script = "bash -c '" + geosph + " run " + sheet_pile +
+                             " --quiet --set particles.dx=0.04 --set time.end=5 --out " + out + " 2> " + log +
+                             " & pid=$!; for i in $(seq 600); do [ -e " + out + "/probes.csv ] && break; sleep 0.05;"
+                             " done; sleep 0.3; kill -INT $pid; wait $pid; echo $? > " + log + ".rc'";
+  ASSERT_EQ(std::system(script.c_str()), 0);
+  EXPECT_EQ(read(log + ".rc"), "130\n");
+  const std::string msg = read(log);
+  EXPECT_NE(msg.find("interrupted by signal 2"), std::string::npos) << msg;
+  const auto at = msg.find("--restart ");
+  ASSERT_NE(at, std::string::npos) << msg;
+  std::string path = msg.substr(at + 10);
+  path = path.substr(0, path.find_first_of("\n "));
+  EXPECT_TRUE(fs::exists(path)) << path;
+  EXPECT_NO_THROW(load(path));
+  EXPECT_TRUE(fs::exists(fs::path(out) / "sheet_pile.h5"));  // closed and renamed on the way out
+}
