@@ -62,6 +62,7 @@ target_link_libraries(geosph_case PUBLIC geosph_constitutive geosph_boundaries g
 
 add_executable(geosph apps/geosph/main.cpp)
 target_link_libraries(geosph PRIVATE geosph_case)
+target_compile_definitions(geosph PRIVATE GEOSPH_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/apps/scripts")
 set_target_properties(geosph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(GEOSPH_TESTS)

@@ -88,7 +88,7 @@ TEST(CommandLine, ExitCodesAndMessages) {
   EXPECT_NE(read(log).find("/nonexistent.yaml: cannot open the case file"), std::string::npos);
   const std::string out = (fs::path(testing::TempDir()) / "geosph_cli_run").string();
   EXPECT_EQ(run("run " + sheet_pile + " --quiet --out " + out +
-                " --set particles.dx=0.04 --set time.end=0.05 --set output.vtk=false"),
+                " --set particles.dx=0.04 --set time.end=0.05"),
             0);
   EXPECT_EQ(read(log), "");  // --quiet prints nothing
   EXPECT_TRUE(fs::exists(fs::path(out) / "summary.json"));
@@ -97,5 +97,16 @@ TEST(CommandLine, ExitCodesAndMessages) {
                 " --set particles.dx=0.04 --set time.end=1 --set time.cfl=0.99 --set time.dt_max=0.01"
                 " --set water.eos.sound_speed=3"),
             1);
-  EXPECT_NE(read(log).find("run stopped: step"), std::string::npos) << read(log);
+  const std::string stopped = read(log);
+  EXPECT_NE(stopped.find("run stopped: step"), std::string::npos) << stopped;
+  EXPECT_NE(stopped.find("layer 'water' particle id"), std::string::npos) << stopped;
+  EXPECT_TRUE(fs::exists(fs::path(out) / "sheet_pile.h5"));  // the last frame, for inspection
+  // geosph plot turns an output folder into PNGs.
+  EXPECT_EQ(run("plot " + out + " --field density"), 0) << read(log);
+  EXPECT_TRUE(fs::exists(fs::path(out) / "probes.png"));
+  bool snapshot = false;
+  for (const auto& e : fs::directory_iterator(out))
+    snapshot = snapshot || e.path().filename().string().rfind("snapshot_", 0) == 0;
+  EXPECT_TRUE(snapshot);
+  EXPECT_EQ(run("plot /nonexistent-folder"), 2);
 }

@@ -49,7 +49,7 @@ struct Geometry {
 };
 
 template <int D>
-Geometry<D> wall_geometry(const Config& wc, double dx, int layers) {
+Geometry<D> wall_geometry(const Config& wc, double dx, int layers, double max_particles) {
   Geometry<D> g;
   const bool box = wc.has("box"), seg = wc.has("segment"), poly = wc.has("polyline");
   if (int(box) + int(seg) + int(poly) != 1)
@@ -60,6 +60,14 @@ Geometry<D> wall_geometry(const Config& wc, double dx, int layers) {
     for (int d = 0; d < D; ++d)
       if (!(hi[d] > lo[d])) b.fail("max", "must be above min on every axis");
     check_whole_spacings<D>(b, "max", lo, hi, dx);
+    double count = 1.0, inner = 1.0;
+    for (int d = 0; d < D; ++d) {
+      count *= (hi[d] - lo[d]) / dx + 2.0 * layers;
+      inner *= (hi[d] - lo[d]) / dx;
+    }
+    if (count - inner > max_particles)
+      b.fail("max", "the wall would have more than " + std::to_string(static_cast<long>(max_particles)) +
+                        " particles (raise particles.max)");
     std::vector<int> open;
     const char* faces[6] = {"left", "right", "bottom", "top", "front", "back"};
     std::vector<std::string> allowed;
@@ -98,6 +106,11 @@ Geometry<D> wall_geometry(const Config& wc, double dx, int layers) {
         if (corners.size() < 2) s.fail("points", "a polyline needs at least two points");
       }
       s.done();
+      double length = 0.0;
+      for (std::size_t k = 0; k + 1 < corners.size(); ++k) length += (corners[k + 1] - corners[k]).norm();
+      if (length / dx * layers > max_particles)
+        s.fail(seg ? "to" : "points", "the wall would have more than " +
+                                         std::to_string(static_cast<long>(max_particles)) + " particles");
       for (std::size_t k = 0; k + 1 < corners.size(); ++k) {
         if ((corners[k + 1] - corners[k]).norm() < dx)
           s.fail(seg ? "to" : "points", "each segment must be at least one spacing long");
@@ -151,6 +164,8 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
 
   const Config parts = root.child("particles");
   const double dx = parts.number("dx", Range::positive());
+  // Guards against a typo in dx asking for more memory than the machine has.
+  const double max_particles = parts.number("max", 5e7, Range::positive());
   parts.done();
   world.dx = dx;
 
@@ -208,8 +223,21 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     rho0 = water->eos().reference_density();
     const auto blocks = water_cfg.list("blocks");
     if (blocks.empty()) water_cfg.fail("blocks", "is required: at least one block {min: [...], max: [...]}");
+    std::vector<std::pair<Vec<D>, Vec<D>>> placed;
     for (const auto& b : blocks) {
       const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
+      double count = 1.0;
+      for (int d = 0; d < D; ++d) count *= std::max(0.0, (hi[d] - lo[d]) / dx);
+      if (fluid_x.size() + count > max_particles)
+        b.fail("max", "the blocks would make more than " + std::to_string(static_cast<long>(max_particles)) +
+                          " particles at dx = " + std::to_string(dx) + " (raise particles.max)");
+      for (std::size_t k = 0; k < placed.size(); ++k) {
+        bool overlap = true;
+        for (int d = 0; d < D; ++d)
+          overlap = overlap && lo[d] < placed[k].second[d] - 1e-9 * dx && placed[k].first[d] < hi[d] - 1e-9 * dx;
+        if (overlap) b.fail("min", "this block overlaps block " + std::to_string(k) + ": particles would sit on top of each other");
+      }
+      placed.emplace_back(lo, hi);
       for (int d = 0; d < D; ++d)
         if (!(hi[d] - lo[d] >= dx)) b.fail("max", "must be at least one spacing above min on every axis");
       check_whole_spacings<D>(b, "max", lo, hi, dx);
@@ -240,7 +268,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     const std::string model = wc.string("model", "dummy");
     if (!reg.walls.contains(model)) wc.fail("model", reg.walls.unknown_message(model));
     const int layers = wc.integer("layers", 3, Range::closed(1, 20));
-    const Geometry<D> geo = wall_geometry<D>(wc, dx, layers);
+    const Geometry<D> geo = wall_geometry<D>(wc, dx, layers, max_particles);
     const std::size_t l = world.add_layer(name, false);
     auto& L = world.layers[l];
     L.add_vector("normal");
@@ -279,6 +307,17 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       }
     }
   }
+
+  if (sim.control.check_domain)
+    for (const auto& L : world.layers)
+      for (std::size_t i = 0; i < L.size(); ++i)
+        for (int d = 0; d < D; ++d)
+          if (L.x[i][d] < sim.control.domain_min[d] || L.x[i][d] > sim.control.domain_max[d]) {
+            std::ostringstream os;
+            os << "layer '" << L.name() << "' has a particle at (" << L.x[i].transpose()
+               << ") outside the domain; enlarge domain or move the geometry";
+            root.fail("domain", os.str());
+          }
 
   std::set<std::string> probe_names;
   for (const auto& pc : root.list("probes")) {

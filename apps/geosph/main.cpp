@@ -1,4 +1,6 @@
 // geosph command line: run, check, models.
+#include <unistd.h>
+
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -18,7 +20,8 @@ int usage(int code) {
                "  geosph run CASE.yaml [--out DIR] [--threads N] [--quiet] [--set KEY=VALUE ...]\n"
                "                       [--restart CHECKPOINT.h5]\n"
                "  geosph check CASE.yaml [--set KEY=VALUE ...]\n"
-               "  geosph models\n");
+               "  geosph models\n"
+               "  geosph plot DIR [--field pressure|density|speed|NAME] [--frames last|all|K,...]\n");
   return code;
 }
 
@@ -31,6 +34,16 @@ int main(int argc, char** argv) {
   if (cmd == "models") {
     std::cout << geosph::describe_models();
     return 0;
+  }
+  if (cmd == "plot") {
+    // Debian's python3 carries matplotlib and h5py; prefer it over one earlier on PATH.
+    const char* python = access("/usr/bin/python3", X_OK) == 0 ? "/usr/bin/python3" : "python3";
+    std::vector<char*> args{const_cast<char*>(python), const_cast<char*>(GEOSPH_SCRIPT_DIR "/geosph_plot.py")};
+    for (int k = 2; k < argc; ++k) args.push_back(argv[k]);
+    args.push_back(nullptr);
+    execvp(python, args.data());
+    std::fprintf(stderr, "geosph: cannot start %s for plotting\n", python);
+    return 1;
   }
   if (cmd != "run" && cmd != "check") {
     std::fprintf(stderr, "geosph: unknown command '%s'\n", cmd.c_str());

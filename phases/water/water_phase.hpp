@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <sstream>
 #include <vector>
 
 #include "constitutive/eos/equation_of_state.hpp"
 #include "core/fluid_layer.hpp"
 #include "core/pair_loop.hpp"
+#include "core/simulation.hpp"
 #include "core/world.hpp"
 
 namespace geosph {
@@ -41,6 +43,7 @@ class WaterPhase final : public Component<D>, public FluidLayer {
   void prepare(World<D>& w) override {
     auto& L = w.layers[layer_];
     c_max_ = eos_->update_pressure(L.rho, L.p, L.size());
+    check_density(w, L);
   }
 
   void interact(World<D>& w) override;
@@ -63,6 +66,21 @@ class WaterPhase final : public Component<D>, public FluidLayer {
   }
 
  private:
+  // Weakly compressible water stays within a few per cent of rho0; far outside, the run has
+  // blown up and the message says where.
+  void check_density(const World<D>& w, const ParticleSet<D>& L) const {
+    const double rho0 = eos_->reference_density();
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      const double ratio = L.rho[i] / rho0;
+      if (ratio > 0.5 && ratio < 1.5) continue;
+      std::ostringstream os;
+      os << "step " << w.step << ", t = " << w.t << " s: layer '" << L.name() << "' particle id " << L.id[i]
+         << " at (" << L.x[i].transpose() << "): density " << L.rho[i] << " kg/m^3 is outside [0.5, 1.5] x rho0"
+         << " (|v| = " << L.v[i].norm() << " m/s; raise the sound speed or lower time.cfl)";
+      throw SimulationError(os.str());
+    }
+  }
+
   std::size_t layer_;
   std::unique_ptr<EquationOfState> eos_;
   WaterParameters params_;
