@@ -24,15 +24,15 @@ void register_walls(WallRegistry<D>& r) {
       rc.done();
     }
   }, {{"layers", "-", 3, 1, 20, "rows of wall particles"},
-      {"repulsive.strength", "m^2/s^2", 0.0, 0.0, 1e300, "optional Monaghan force on top (D ~ g H)"},
-      {"repulsive.cutoff", "m", 0.0, 0.0, 1e300, "r0 of that force (default dx)"}},
+      {"repulsive.strength", "m^2/s^2", NAN, 0.0, 1e300, "optional Monaghan force on top (D ~ g H)", true, "none"},
+      {"repulsive.cutoff", "m", 0.0, 0.0, 1e300, "r0 of that force", true, "dx"}},
         "dummy particles carrying the extrapolated fluid pressure (Adami et al. 2012)");
   r.add("repulsive", [](const Config& c, WallContext<D>& ctx) {
     if (!ctx.fluid) c.fail_here("a repulsive wall needs a fluid layer to act on");
     ctx.fluid->add_repulsive_wall(repulsive_from(c, ctx));
   }, {{"layers", "-", 3, 1, 20, "rows of wall particles"},
       {"strength", "m^2/s^2", NAN, 0.0, 1e300, "D of the Lennard-Jones force, of the order of g H"},
-      {"cutoff", "m", 0.0, 0.0, 1e300, "r0, the force acts inside it (default dx)"}},
+      {"cutoff", "m", 0.0, 0.0, 1e300, "r0, the force acts inside it", true, "dx"}},
         "Monaghan (1994) repulsive particles, f = D[(r0/r)^12 - (r0/r)^4] x / r^2");
 }
 

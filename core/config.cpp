@@ -50,7 +50,8 @@ void Config::record(const std::string& key, const std::string& value, bool is_de
   (*resolved_)[dotted(key)] = is_default ? value + "  # default" : value;
 }
 
-Config Config::load_string(const std::string& text, const std::string& name) {
+Config Config::load_string(const std::string& text, const std::string& name,
+                           const std::vector<std::string>& overrides) {
   auto origin = std::make_shared<ConfigOrigin>();
   origin->file = name;
   YAML::Node root;
@@ -62,16 +63,9 @@ Config Config::load_string(const std::string& text, const std::string& name) {
   }
   if (!root.IsMap())
     throw ConfigError(name + ":1:1: a case file must be a mapping of keys (name:, water:, ...)");
-  return Config(root, "", origin);
-}
-
-Config Config::load_file(const std::string& file, const std::vector<std::string>& overrides) {
-  std::ifstream in(file);
-  if (!in) throw ConfigError(file + ": cannot open the case file");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  Config c = load_string(ss.str(), file);
-  auto origin = std::make_shared<ConfigOrigin>(*c.origin_);
+  Config c(root, "", origin);
+  if (overrides.empty()) return c;
+  auto with = std::make_shared<ConfigOrigin>(*origin);
   for (const std::string& ov : overrides) {
     const auto eq = ov.find('=');
     if (eq == std::string::npos || eq == 0)
@@ -101,6 +95,8 @@ Config Config::load_file(const std::string& file, const std::vector<std::string>
         if (idx >= cur.size()) throw ConfigError("--set " + ov + ": list index out of range");
         next = cur[idx];
       } else {
+        if (!cur.IsMap() && !cur.IsNull())
+          throw ConfigError("--set " + ov + ": '" + parts[k] + "' is a value, not a mapping of keys");
         next = cur[parts[k]];
         if (!next.IsDefined() || next.IsNull()) {
           cur[parts[k]] = YAML::Node(YAML::NodeType::Map);
@@ -124,10 +120,20 @@ Config Config::load_file(const std::string& file, const std::vector<std::string>
     } else {
       throw ConfigError("--set " + ov + ": '" + key + "' goes inside a value that is not a mapping");
     }
-    origin->overridden.insert(key);
+    with->overridden.insert(key);
   }
-  return Config(c.node_, "", origin);
+  return Config(c.node_, "", with);
 }
+
+Config Config::load_file(const std::string& file, const std::vector<std::string>& overrides) {
+  std::ifstream in(file);
+  if (!in) throw ConfigError(file + ": cannot open the case file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_string(ss.str(), file, overrides);
+}
+
+
 
 std::string Config::locate(const YAML::Mark& m, const std::string& dotted_key) const {
   if (origin_->overridden.count(dotted_key)) return "--set " + dotted_key;

@@ -45,7 +45,8 @@ class Config {
 
   // Loads a file and applies `KEY=VALUE` overrides (dotted paths, list items by index).
   static Config load_file(const std::string& file, const std::vector<std::string>& overrides = {});
-  static Config load_string(const std::string& text, const std::string& name = "<string>");
+  static Config load_string(const std::string& text, const std::string& name = "<string>",
+                            const std::vector<std::string>& overrides = {});
 
   const std::string& path() const { return path_; }
   const YAML::Node& node() const { return node_; }

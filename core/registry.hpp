@@ -15,13 +15,25 @@ namespace geosph {
 
 // One parameter of a registered model: what `geosph models` prints and the loader validates.
 struct ParamSpec {
+  ParamSpec(std::string name_, std::string unit_, double default_value_ = std::numeric_limits<double>::quiet_NaN(),
+            double min_ = -std::numeric_limits<double>::infinity(),
+            double max_ = std::numeric_limits<double>::infinity(), std::string description_ = {},
+            bool min_exclusive_ = false, std::string default_text_ = {})
+      : name(std::move(name_)),
+        unit(std::move(unit_)),
+        default_value(default_value_),
+        min(min_),
+        max(max_),
+        description(std::move(description_)),
+        min_exclusive(min_exclusive_),
+        default_text(std::move(default_text_)) {}
   std::string name;
   std::string unit;
-  double default_value = std::numeric_limits<double>::quiet_NaN();  // NaN: required
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
+  double default_value;  // NaN: required
+  double min, max;
   std::string description;
-  bool min_exclusive = false;
+  bool min_exclusive;
+  std::string default_text;  // a default that is not a fixed number ("dx", "x")
   bool required() const { return default_value != default_value; }
 };
 

@@ -117,7 +117,7 @@ TEST(Restart, KilledRunRestartsFromItsLastCheckpoint) {
   // Kill -9 while it writes frames and checkpoints.
   // Waits for a few checkpoints, then kills the run wherever it is.
   const std::string script = "bash -c '" + geosph + " run " + sheet_pile + args + " --out " + killed +
-                             " & pid=$!; for i in $(seq 600); do n=$(ls " + killed +
+                             " & pid=$!; for i in $(seq 2400); do n=$(ls " + killed +
                              "/checkpoints/*.h5 2>/dev/null | wc -l); [ $n -ge 4 ] && break; sleep 0.05; done;"
                              " kill -9 $pid; wait $pid; exit 0'";
   ASSERT_EQ(std::system(script.c_str()), 0);

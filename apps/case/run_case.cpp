@@ -95,7 +95,9 @@ void describe(std::ostringstream& os, const R& reg) {
     os << "  " << key << (e.description.empty() ? "" : "  -- " + e.description) << "\n";
     for (const auto& p : e.params) {
       os << "      " << p.name << " [" << p.unit << "]";
-      if (p.required())
+      if (!p.default_text.empty())
+        os << " default " << p.default_text;
+      else if (p.required())
         os << " required";
       else
         os << " default " << p.default_value;

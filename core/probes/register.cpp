@@ -27,7 +27,7 @@ void register_probes(ProbeRegistry<D>& r) {
     const double band = c.number("band", w.dx, Range::positive());
     return std::make_unique<SurfaceHeightProbe<D>>(c.string("name"), layer, pos, band, w.dx);
   }, {{"at", "m", NAN, -1e300, 1e300, "horizontal position (D-1 numbers)"},
-      {"band", "m", 0.0, 0.0, 1e300, "width of the sampled band (default dx)"}},
+      {"band", "m", 0.0, 0.0, 1e300, "width of the sampled band", false, "dx"}},
         "free-surface height of a layer above a horizontal position");
   r.add("front", [](const Config& c, const World<D>& w) -> Ptr {
     const auto layer = probe_layer(c, w);
@@ -35,7 +35,7 @@ void register_probes(ProbeRegistry<D>& r) {
                                                           : std::vector<std::string>{"x", "y", "z"});
     const double origin = c.number("origin", 0.0);
     return std::make_unique<FrontProbe<D>>(c.string("name"), layer, axis[0] - 'x', origin, w.dx);
-  }, {{"axis", "-", 0.0, 0, 0, "x, y or z"}, {"origin", "m", 0.0, -1e300, 1e300, "front measured from here"}},
+  }, {{"axis", "-", 0.0, 0, 0, "x, y or z", false, "x"}, {"origin", "m", 0.0, -1e300, 1e300, "front measured from here"}},
         "furthest extent of a layer along an axis");
   r.add("pressure", [](const Config& c, const World<D>& w) -> Ptr {
     const auto layer = probe_layer(c, w);
