@@ -105,3 +105,13 @@ TEST(SheetPile, TwoLayerWallLevelsAgreeAtTheMassConservationLevel) {
   // Water did flow under the pile: the right level rose from 0.4 m.
   EXPECT_GT(r.at("level_right"), 0.5);
 }
+
+// Monaghan (1994) repulsive walls alone hold still water: no particle escapes, no volume lost.
+// (Their pressure field is poor next to the wall: no particles fill the kernel there.)
+TEST(RepulsiveWall, HoldsStillWater) {
+  const auto out = run("hydrostatic/hydrostatic.yaml", {"particles.dx=0.05", "time.end=3",
+                                                        "walls.0.model=repulsive", "walls.0.strength=50"});
+  EXPECT_EQ(max_between(out.report.series, "escaped", 0.0, 3.0), 0.0);
+  EXPECT_LT(std::fabs(out.results.at("volume_error")), 0.005);
+  EXPECT_GT(out.results.at("level"), 0.9);  // it stands, it did not drain or splash out
+}
