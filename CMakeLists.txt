@@ -55,7 +55,7 @@ if(GEOSPH_OPENMP)
   target_link_libraries(geosph_core PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
-add_library(geosph_constitutive constitutive/eos/register.cpp)
+add_library(geosph_constitutive constitutive/eos/register.cpp constitutive/soil/register.cpp)
 target_link_libraries(geosph_constitutive PUBLIC geosph_core)
 
 add_library(geosph_boundaries boundaries/register.cpp)

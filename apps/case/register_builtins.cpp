@@ -6,6 +6,7 @@ template <int D>
 void register_builtins(Registries<D>& r) {
   register_kernels<D>(r.kernels);
   register_equations_of_state(r.eos);
+  register_soil_models(r.soil_models);
   register_walls<D>(r.walls);
   register_probes<D>(r.probes);
   register_results(r.results);

@@ -3,6 +3,7 @@
 
 #include "boundaries/wall_model.hpp"
 #include "constitutive/eos/equation_of_state.hpp"
+#include "constitutive/soil/soil_model.hpp"
 #include "core/kernel_registry.hpp"
 #include "core/probes/probe.hpp"
 #include "core/results.hpp"
@@ -13,6 +14,7 @@ template <int D>
 struct Registries {
   KernelRegistry<D> kernels{"kernel"};
   EosRegistry eos{"equation of state"};
+  SoilModelRegistry soil_models{"soil model"};
   WallRegistry<D> walls{"wall model"};
   ProbeRegistry<D> probes{"probe"};
   ResultRegistry results{"result"};

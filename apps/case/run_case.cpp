@@ -113,6 +113,7 @@ std::string describe_models() {
   const auto& r = registries<2>();
   describe(os, r.kernels);
   describe(os, r.eos);
+  describe(os, r.soil_models);
   describe(os, r.walls);
   describe(os, r.probes);
   describe(os, r.results);

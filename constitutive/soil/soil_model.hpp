@@ -1,0 +1,51 @@
+// A soil constitutive law: advances the stress of a batch of material points over dt from the
+// strain rate and spin (Jaumann rate, tension positive). One virtual call per batch; the loop
+// over points is inside the law. State variables are declared by name and kept by the layer.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "core/registry.hpp"
+#include "core/vec.hpp"
+
+namespace geosph {
+
+struct SoilPoints {
+  std::vector<Mat3>& stress;             // Cauchy stress, tension positive; 3x3 also in plane strain
+  const std::vector<Mat3>& strain_rate;  // (L + L^T) / 2, L_ab = dv_a/dx_b; zz = 0 in plane strain
+  const std::vector<Mat3>& spin;         // (L - L^T) / 2
+  std::vector<std::vector<double>*> state;  // one per state_variables() entry, same order
+  std::size_t count;
+};
+
+class SoilModel {
+ public:
+  virtual ~SoilModel() = default;
+  virtual std::vector<std::string> state_variables() const { return {}; }
+  virtual void update(SoilPoints& points, double dt) const = 0;
+  virtual double bulk_modulus() const = 0;
+  virtual double shear_modulus() const = 0;
+  // Constrained (oedometric) modulus K + 4G/3: the P-wave speed is sqrt(of it / rho).
+  double p_wave_modulus() const { return bulk_modulus() + 4.0 * shear_modulus() / 3.0; }
+};
+
+// Objective (Jaumann) part of the stress rate: w sigma - sigma w.
+inline Mat3 jaumann_rotation(const Mat3& sigma, const Mat3& spin) { return spin * sigma - sigma * spin; }
+
+inline Mat3 deviator(const Mat3& m) { return m - m.trace() / 3.0 * Mat3::Identity(); }
+
+// sqrt(J2) of a stress, J2 = s:s / 2.
+inline double sqrt_j2(const Mat3& sigma) {
+  const Mat3 s = deviator(sigma);
+  return std::sqrt(0.5 * (s.array() * s.array()).sum());
+}
+
+using SoilModelRegistry = Registry<std::unique_ptr<SoilModel>, const Config&>;
+
+// linear_elastic, drucker_prager.
+void register_soil_models(SoilModelRegistry& registry);
+
+}  // namespace geosph
