@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <unistd.h>
+
 #include <filesystem>
 
 #include "apps/case/run_case.hpp"
@@ -14,8 +16,11 @@ CaseOutcome run(const std::string& rel, std::vector<std::string> overrides) {
   CaseRequest rq;
   rq.file = std::string(GEOSPH_SOURCE_DIR) + "/cases/" + rel;
   rq.overrides = std::move(overrides);
+  // One folder per test, so that no two tests (or two checkouts) share one.
+  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
   rq.out_dir = (std::filesystem::path(testing::TempDir()) /
-                ("geosph_" + std::filesystem::path(rel).stem().string()))
+                ("geosph_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
+                 std::to_string(getpid())))
                    .string();
   rq.quiet = true;
   return run_case(rq);
