@@ -1,4 +1,5 @@
 #include "boundaries/dummy_wall.hpp"
+#include "boundaries/stress_wall.hpp"
 #include "boundaries/wall_model.hpp"
 
 namespace geosph {
@@ -15,7 +16,15 @@ RepulsiveWall repulsive_from(const Config& c, const WallContext<D>& ctx) {
 template <int D>
 void register_walls(WallRegistry<D>& r) {
   r.add("dummy", [](const Config& c, WallContext<D>& ctx) {
-    if (!ctx.fluid) c.fail_here("a dummy wall needs a fluid layer to take its pressure from");
+    if (ctx.solid) {
+      // Soil: the wall carries the extrapolated stress; no-slip or free-slip.
+      const bool free_slip = c.choice("slip", "no_slip", {"no_slip", "free_slip"}) == "free_slip";
+      ctx.sim.world.layers[ctx.layer].add_tensor("stress");
+      ctx.sim.components.push_back(std::make_unique<StressWall<D>>(c.string("name"), ctx.layer, ctx.solid->layer()));
+      ctx.solid->add_stress_wall(ctx.layer, free_slip);
+      return;
+    }
+    if (!ctx.fluid) c.fail_here("a dummy wall needs a water or soil layer to hold");
     ctx.sim.components.push_back(std::make_unique<DummyWall<D>>(c.string("name"), ctx.layer, *ctx.fluid));
     ctx.fluid->add_dummy_wall(ctx.layer);
     if (c.has("repulsive")) {
@@ -24,11 +33,13 @@ void register_walls(WallRegistry<D>& r) {
       rc.done();
     }
   }, {{"layers", "-", 3, 1, 20, "rows of wall particles"},
+      {"holds", "-", 0, 0, 0, "water or soil", false, "water if the case has it, else soil"},
+      {"slip", "-", 0, 0, 0, "soil walls: no_slip or free_slip", false, "no_slip"},
       {"repulsive.strength", "m^2/s^2", NAN, 0.0, 1e300, "optional Monaghan force on top (D ~ g H)", true, "none"},
       {"repulsive.cutoff", "m", 0.0, 0.0, 1e300, "r0 of that force", true, "dx"}},
         "dummy particles carrying the extrapolated fluid pressure (Adami et al. 2012)");
   r.add("repulsive", [](const Config& c, WallContext<D>& ctx) {
-    if (!ctx.fluid) c.fail_here("a repulsive wall needs a fluid layer to act on");
+    if (!ctx.fluid) c.fail_here("a repulsive wall acts on water: the case has none, or the wall holds soil");
     ctx.fluid->add_repulsive_wall(repulsive_from(c, ctx));
   }, {{"layers", "-", 3, 1, 20, "rows of wall particles"},
       {"strength", "m^2/s^2", NAN, 0.0, 1e300, "D of the Lennard-Jones force, of the order of g H"},

@@ -6,6 +6,7 @@
 #include "core/fluid_layer.hpp"
 #include "core/registry.hpp"
 #include "core/simulation.hpp"
+#include "core/solid_layer.hpp"
 
 namespace geosph {
 
@@ -13,7 +14,8 @@ template <int D>
 struct WallContext {
   Simulation<D>& sim;
   std::size_t layer;
-  FluidLayer* fluid;  // the fluid the wall holds (null when the case has none)
+  FluidLayer* fluid;  // the fluid the wall holds (null when it holds soil or the case has none)
+  SolidLayer* solid;  // the soil the wall holds (null when it holds water)
   double dx;
 };
 

@@ -54,8 +54,9 @@ class Simulation {
 
   void step() {
     const double dt = world.dt;
+    world.euler_step = world.step % static_cast<std::size_t>(control.verlet_reset) == 0;
     for (auto& c : components) c->before_drift(world);
-    advance(dt, world.step % static_cast<std::size_t>(control.verlet_reset) == 0);
+    advance(dt, world.euler_step);
     for (auto& c : components) c->after_drift(world);
     world.t += dt;
     ++world.step;

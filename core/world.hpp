@@ -28,6 +28,7 @@ struct World {
   double dx = 0.0;  // initial particle spacing
   double t = 0.0, dt = 0.0;
   std::size_t step = 0;
+  bool euler_step = true;  // this step restarts the Verlet sequence (fields stepped like rho)
 
   std::size_t add_layer(const std::string& name, bool moves) {
     for (const auto& l : layers)

@@ -24,3 +24,4 @@ target_compile_definitions(test_restart PRIVATE GEOSPH_BINARY="$<TARGET_FILE:geo
 add_dependencies(test_restart geosph)
 geosph_test(test_linear_elastic unit)
 geosph_test(test_drucker_prager unit)
+geosph_test(test_soil_cases verification)

@@ -8,6 +8,7 @@
 #include "boundaries/crossing_monitor.hpp"
 #include "boundaries/wall_geometry.hpp"
 #include "core/lattice.hpp"
+#include "phases/soil/soil_config.hpp"
 #include "phases/water/water_config.hpp"
 
 namespace geosph {
@@ -51,9 +52,26 @@ struct Geometry {
 template <int D>
 Geometry<D> wall_geometry(const Config& wc, double dx, int layers, double max_particles) {
   Geometry<D> g;
-  const bool box = wc.has("box"), seg = wc.has("segment"), poly = wc.has("polyline");
-  if (int(box) + int(seg) + int(poly) != 1)
-    wc.fail_here("give exactly one geometry: box: {min, max}, segment: {from, to} or polyline: {points}");
+  const bool box = wc.has("box"), seg = wc.has("segment"), poly = wc.has("polyline"), block = wc.has("block");
+  if (int(box) + int(seg) + int(poly) + int(block) != 1)
+    wc.fail_here("give exactly one geometry: box: {min, max}, segment: {from, to}, polyline: {points} or block: {min, max}");
+  if (block) {
+    // A filled region of wall particles (a base, a side), facing `normal` (zero: every side).
+    const Config b = wc.child("block");
+    const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
+    for (int d = 0; d < D; ++d)
+      if (!(hi[d] - lo[d] >= dx)) b.fail("max", "must be at least one spacing above min on every axis");
+    check_whole_spacings<D>(b, "max", lo, hi, dx);
+    double count = 1.0;
+    for (int d = 0; d < D; ++d) count *= (hi[d] - lo[d]) / dx;
+    if (count > max_particles)
+      b.fail("max", "the wall would have more than " + std::to_string(static_cast<long>(max_particles)) + " particles");
+    Vec<D> normal = b.vec<D>("normal", Vec<D>::Zero());
+    if (normal.norm() > 0.0) normal.normalize();
+    b.done();
+    for (const auto& x : lattice_box<D>(lo, hi, dx)) g.points.push_back({x, normal});
+    return g;
+  }
   if (box) {
     const Config b = wc.child("box");
     const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
@@ -210,32 +228,29 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   cs->options.hdf5 = oc.boolean("hdf5", true);
   oc.done();
 
-  // Water: blocks of particles on a lattice of spacing dx.
-  std::unique_ptr<WaterPhase<D>> water;
-  std::vector<Vec<D>> fluid_x, fluid_v;
-  std::vector<double> fluid_top;
-  std::string initial_pressure = "none";
-  double rho0 = 1000.0;
-  Config water_cfg = root.child_or_empty("water");
-  if (root.has("water")) {
-    const std::size_t layer = world.add_layer("water", true);
-    water = make_water_phase<D>(water_cfg, layer, reg.eos);
-    rho0 = water->eos().reference_density();
-    const auto blocks = water_cfg.list("blocks");
-    if (blocks.empty()) water_cfg.fail("blocks", "is required: at least one block {min: [...], max: [...]}");
-    std::vector<std::pair<Vec<D>, Vec<D>>> placed;
+  // Blocks of particles on a lattice of spacing dx, shared by every layer: none may overlap.
+  std::vector<std::pair<Vec<D>, Vec<D>>> placed;
+  double planned = 0.0;
+  struct Lattice {
+    std::vector<Vec<D>> x, v;
+    std::vector<double> top;
+  };
+  auto read_blocks = [&](const Config& layer_cfg, Lattice& out) {
+    const auto blocks = layer_cfg.list("blocks");
+    if (blocks.empty()) layer_cfg.fail("blocks", "is required: at least one block {min: [...], max: [...]}");
     for (const auto& b : blocks) {
       const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
       double count = 1.0;
       for (int d = 0; d < D; ++d) count *= std::max(0.0, (hi[d] - lo[d]) / dx);
-      if (fluid_x.size() + count > max_particles)
+      planned += count;
+      if (planned > max_particles)
         b.fail("max", "the blocks would make more than " + std::to_string(static_cast<long>(max_particles)) +
                           " particles at dx = " + std::to_string(dx) + " (raise particles.max)");
       for (std::size_t k = 0; k < placed.size(); ++k) {
         bool overlap = true;
         for (int d = 0; d < D; ++d)
           overlap = overlap && lo[d] < placed[k].second[d] - 1e-9 * dx && placed[k].first[d] < hi[d] - 1e-9 * dx;
-        if (overlap) b.fail("min", "this block overlaps block " + std::to_string(k) + ": particles would sit on top of each other");
+        if (overlap) b.fail("min", "this block overlaps an earlier block: particles would sit on top of each other");
       }
       placed.emplace_back(lo, hi);
       for (int d = 0; d < D; ++d)
@@ -244,13 +259,37 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       const Vec<D> v = b.vec<D>("velocity", Vec<D>::Zero());
       b.done();
       for (const auto& x : lattice_box<D>(lo, hi, dx)) {
-        fluid_x.push_back(x);
-        fluid_v.push_back(v);
-        fluid_top.push_back(hi[D - 1]);
+        out.x.push_back(x);
+        out.v.push_back(v);
+        out.top.push_back(hi[D - 1]);
       }
     }
+  };
+
+  std::unique_ptr<WaterPhase<D>> water;
+  Lattice fluid;
+  std::string initial_pressure = "none";
+  double rho0 = 1000.0;
+  Config water_cfg = root.child_or_empty("water");
+  if (root.has("water")) {
+    const std::size_t layer = world.add_layer("water", true);
+    water = make_water_phase<D>(water_cfg, layer, reg.eos);
+    rho0 = water->eos().reference_density();
+    read_blocks(water_cfg, fluid);
     initial_pressure = water_cfg.choice("initial_pressure", "hydrostatic", {"hydrostatic", "none"});
     water_cfg.done();
+  }
+
+  std::unique_ptr<SoilPhase<D>> soil;
+  Lattice grains;
+  SoilSetup soil_setup;
+  Config soil_cfg = root.child_or_empty("soil");
+  if (root.has("soil")) {
+    const std::size_t layer = world.add_layer("soil", true);
+    soil = make_soil_phase<D>(soil_cfg, layer, reg.soil_models, soil_setup);
+    soil->declare_fields(world.layers[layer]);
+    read_blocks(soil_cfg, grains);
+    soil_cfg.done();
   }
 
   // Walls: particles from geometry, behaviour from the wall registry.
@@ -273,27 +312,31 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     auto& L = world.layers[l];
     L.add_vector("normal");
     for (const auto& p : geo.points) {
-      L.push_back(p.x, Vec<D>::Zero(), rho0 * std::pow(dx, D), rho0);
+      const double rho_wall = (!water && soil) ? soil_setup.density : rho0;
+      L.push_back(p.x, Vec<D>::Zero(), rho_wall * std::pow(dx, D), rho_wall);
       L.vector("normal").back() = p.normal;
       all_wall_points.push_back(p.x);
     }
-    WallContext<D> ctx{sim, l, water.get(), dx};
+    const std::string holds = wc.choice("holds", water ? "water" : "soil", {"water", "soil"});
+    if (holds == "water" && !water) wc.fail("holds", "the case has no water layer");
+    if (holds == "soil" && !soil) wc.fail("holds", "the case has no soil layer");
+    WallContext<D> ctx{sim, l, holds == "water" ? water.get() : nullptr, holds == "soil" ? soil.get() : nullptr, dx};
     reg.walls.create(model, wc, ctx);
     wc.done();
     if (!geo.segments.empty()) thin_walls.push_back({name, geo.segments});
   }
 
   if (water) {
-    const auto drop = carved<D>(fluid_x, all_wall_points, dx);
+    const auto drop = carved<D>(fluid.x, all_wall_points, dx);
     auto& L = world.layers[water->layer()];
     const double mass = rho0 * std::pow(dx, D);
     const double g_abs = world.gravity.norm();
-    for (std::size_t i = 0; i < fluid_x.size(); ++i) {
+    for (std::size_t i = 0; i < fluid.x.size(); ++i) {
       if (drop[i]) continue;
       double rho = rho0;
       if (initial_pressure == "hydrostatic")
-        rho = water->eos().density(rho0 * g_abs * (fluid_top[i] - fluid_x[i][D - 1]));
-      L.push_back(fluid_x[i], fluid_v[i], mass * rho / rho0, rho);
+        rho = water->eos().density(rho0 * g_abs * (fluid.top[i] - fluid.x[i][D - 1]));
+      L.push_back(fluid.x[i], fluid.v[i], mass * rho / rho0, rho);
     }
     if (L.size() == 0) water_cfg.fail("blocks", "no water particle is left outside the walls");
     const std::size_t wl = water->layer();
@@ -306,6 +349,25 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
         sim.components.push_back(std::move(mon));
       }
     }
+  }
+  if (soil) {
+    const auto drop = carved<D>(grains.x, all_wall_points, dx);
+    auto& L = world.layers[soil->layer()];
+    const double g_abs = world.gravity.norm();
+    for (std::size_t i = 0; i < grains.x.size(); ++i) {
+      if (drop[i]) continue;
+      L.push_back(grains.x[i], grains.v[i], soil_setup.density * std::pow(dx, D), soil_setup.density);
+      if (soil_setup.k0_initial) {
+        // Geostatic: sigma_v = -rho g (H - z), sigma_h = K0 sigma_v (plane strain: zz too).
+        const double sv = -soil_setup.density * g_abs * (grains.top[i] - grains.x[i][D - 1]);
+        Mat3 s = Mat3::Identity() * soil_setup.k0 * sv;
+        s(D - 1, D - 1) = sv;
+        L.tensor("stress").back() = s;
+        L.tensor("stress_previous").back() = s;
+      }
+    }
+    if (L.size() == 0) soil_cfg.fail("blocks", "no soil particle is left outside the walls");
+    sim.components.push_back(std::move(soil));
   }
 
   if (sim.control.check_domain)
@@ -337,7 +399,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     rc.done();
   }
   root.done();
-  if (world.particle_count() == 0) root.fail_here("the case has no particles (add water: blocks)");
+  if (world.particle_count() == 0) root.fail_here("the case has no particles (add water: or soil: blocks)");
   cs->options.case_name = cs->name;
   cs->options.case_text = case_text(root);
   cs->options.resolved_text = resolved_text(root);

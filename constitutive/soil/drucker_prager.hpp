@@ -49,24 +49,24 @@ class DruckerPrager final : public SoilModel {
   double k_c() const { return k_c_; }
   double yield(const Mat3& s) const { return sqrt_j2(s) + alpha_phi_ * s.trace() - k_c_; }
 
-  void update(SoilPoints& pts, double dt) const override {
-    std::vector<double>& eps_p = *pts.state.at(0);
+  void rates(const SoilPoints& pts, std::vector<Mat3>& rate, std::vector<std::vector<double>>& state_rate) const override {
     // Equivalent plastic strain rate per unit multiplier: sqrt(2/3 dg:dg), dg = alpha_psi I + s/(2 sqrt J2).
     const double eq = std::sqrt(2.0 / 3.0 * (3.0 * alpha_psi_ * alpha_psi_ + 0.5));
 #pragma omp parallel for schedule(static) if (pts.count > 512)
     for (std::size_t i = 0; i < pts.count; ++i) {
-      Mat3& sigma = pts.stress[i];
+      const Mat3& sigma = pts.stress[i];
       const Mat3& de = pts.strain_rate[i];
-      Mat3 rate = jaumann_rotation(sigma, pts.spin[i]) + LinearElastic::elastic_rate(de, k_, g_);
+      Mat3 r = jaumann_rotation(sigma, pts.spin[i]) + LinearElastic::elastic_rate(de, k_, g_);
       const double lambda = plastic_multiplier(sigma, de);
-      if (lambda > 0.0) {
-        const Mat3 s = deviator(sigma);
-        rate -= lambda * (3.0 * k_ * alpha_psi_ * Mat3::Identity() + g_ / sqrt_j2(sigma) * s);
-        eps_p[i] += dt * lambda * eq;
-      }
-      sigma += dt * rate;
-      sigma = corrected(sigma);
+      if (lambda > 0.0) r -= lambda * (3.0 * k_ * alpha_psi_ * Mat3::Identity() + g_ / sqrt_j2(sigma) * deviator(sigma));
+      rate[i] = r;
+      state_rate[0][i] = lambda * eq;
     }
+  }
+
+  void correct(SoilPoints& pts) const override {
+#pragma omp parallel for schedule(static) if (pts.count > 512)
+    for (std::size_t i = 0; i < pts.count; ++i) pts.stress[i] = corrected(pts.stress[i]);
   }
 
   // lambda_dot at yield, only when positive; zero inside the cone.

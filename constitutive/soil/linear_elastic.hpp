@@ -23,10 +23,10 @@ class LinearElastic final : public SoilModel {
     return 2.0 * g * (strain_rate - tr / 3.0 * Mat3::Identity()) + k * tr * Mat3::Identity();
   }
 
-  void update(SoilPoints& pts, double dt) const override {
+  void rates(const SoilPoints& pts, std::vector<Mat3>& rate, std::vector<std::vector<double>>&) const override {
 #pragma omp parallel for schedule(static) if (pts.count > 512)
     for (std::size_t i = 0; i < pts.count; ++i)
-      pts.stress[i] += dt * (jaumann_rotation(pts.stress[i], pts.spin[i]) + elastic_rate(pts.strain_rate[i], k_, g_));
+      rate[i] = jaumann_rotation(pts.stress[i], pts.spin[i]) + elastic_rate(pts.strain_rate[i], k_, g_);
   }
 
  private:

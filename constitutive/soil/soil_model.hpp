@@ -25,7 +25,21 @@ class SoilModel {
  public:
   virtual ~SoilModel() = default;
   virtual std::vector<std::string> state_variables() const { return {}; }
-  virtual void update(SoilPoints& points, double dt) const = 0;
+  // Stress rate (Jaumann part included) and state-variable rates at the current stress.
+  virtual void rates(const SoilPoints& points, std::vector<Mat3>& stress_rate,
+                     std::vector<std::vector<double>>& state_rate) const = 0;
+  // Returns stresses that an explicit step left outside the admissible set (yield surface).
+  virtual void correct(SoilPoints&) const {}
+  // One forward-Euler step over dt, then the correction.
+  void update(SoilPoints& points, double dt) const {
+    std::vector<Mat3> rate(points.count);
+    std::vector<std::vector<double>> state_rate(points.state.size(), std::vector<double>(points.count, 0.0));
+    rates(points, rate, state_rate);
+    for (std::size_t i = 0; i < points.count; ++i) points.stress[i] += dt * rate[i];
+    for (std::size_t k = 0; k < points.state.size(); ++k)
+      for (std::size_t i = 0; i < points.count; ++i) (*points.state[k])[i] += dt * state_rate[k][i];
+    correct(points);
+  }
   virtual double bulk_modulus() const = 0;
   virtual double shear_modulus() const = 0;
   // Constrained (oedometric) modulus K + 4G/3: the P-wave speed is sqrt(of it / rho).

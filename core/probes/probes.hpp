@@ -164,3 +164,35 @@ class OutsideCountProbe final : public Probe<D> {
 };
 
 }  // namespace geosph
+
+namespace geosph {
+
+// Normalised L2 error of a layer's stress against the geostatic state
+// sigma_v = -rho g (H - z), sigma_h = K0 sigma_v (tension positive).
+template <int D>
+class GeostaticErrorProbe final : public Probe<D> {
+ public:
+  GeostaticErrorProbe(std::string name, std::size_t layer, double surface, double density, double k0, bool vertical)
+      : Probe<D>(std::move(name)), layer_(layer), surface_(surface), density_(density), k0_(k0), vertical_(vertical) {}
+  double sample(const World<D>& w) const override {
+    const auto& L = w.layers[layer_];
+    const auto& sigma = L.tensor("stress");
+    const double g = w.gravity.norm();
+    double num = 0.0, den = 0.0;
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      const double sv = -density_ * g * (surface_ - L.x[i][D - 1]);
+      const double exact = vertical_ ? sv : k0_ * sv;
+      const double got = vertical_ ? sigma[i](D - 1, D - 1) : sigma[i](0, 0);
+      num += (got - exact) * (got - exact);
+      den += exact * exact;
+    }
+    return den > 0.0 ? std::sqrt(num / den) : 0.0;
+  }
+
+ private:
+  std::size_t layer_;
+  double surface_, density_, k0_;
+  bool vertical_;
+};
+
+}  // namespace geosph

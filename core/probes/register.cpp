@@ -68,6 +68,19 @@ void register_probes(ProbeRegistry<D>& r) {
       {"max", "m", NAN, -1e300, 1e300, "box corner (D numbers)"},
       {"margin_spacings", "dx", 0.0, 0.0, 1e300, "the box grows by this many spacings (0.5: the first wall row)"}},
         "number of particles of a layer outside a box: leaks through walls");
+  r.add("geostatic_error", [](const Config& c, const World<D>& w) -> Ptr {
+    const auto layer = probe_layer(c, w);
+    if (!w.layers[layer].has_tensor("stress")) c.fail("layer", "layer '" + c.string("layer") + "' carries no stress");
+    const double surface = c.number("surface");
+    const double rho = c.number("density", Range::positive());
+    const double k0 = c.number("k0", Range::closed(0.0, 10.0));
+    const bool vertical = c.choice("component", "vertical", {"vertical", "horizontal"}) == "vertical";
+    return std::make_unique<GeostaticErrorProbe<D>>(c.string("name"), layer, surface, rho, k0, vertical);
+  }, {{"surface", "m", NAN, -1e300, 1e300, "ground surface height H"},
+      {"density", "kg/m^3", NAN, 0.0, 1e300, "bulk density"},
+      {"k0", "-", NAN, 0.0, 10.0, "earth pressure coefficient at rest"},
+      {"component", "-", 0, 0, 0, "vertical or horizontal", false, "vertical"}},
+        "normalised L2 error of a layer's stress against sigma_v = -rho g (H - z), sigma_h = K0 sigma_v");
 }
 
 template void register_probes<2>(ProbeRegistry<2>&);

@@ -1,4 +1,4 @@
-# expect: key 'water.blocks.1.min': this block overlaps block 0
+# expect: key 'water.blocks.1.min': this block overlaps an earlier block
 name: bad
 particles: {dx: 0.05}
 time: {end: 0.1}

@@ -1,0 +1,51 @@
+// Dummy-particle wall for a layer with a stress tensor (soil): each wall particle takes the
+// Shepard-weighted stress of the soil on its side plus the overburden over the gap,
+// sigma_w = (sum sigma_f W - (g . sum rho_f (x_w - x_f) W) I) / sum W, at rest (v = 0).
+#pragma once
+
+#include "core/pair_loop.hpp"
+#include "core/world.hpp"
+
+namespace geosph {
+
+template <int D>
+class StressWall final : public Component<D> {
+ public:
+  StressWall(std::string name, std::size_t wall_layer, std::size_t soil_layer)
+      : name_(std::move(name)), wall_(wall_layer), soil_(soil_layer) {}
+  std::string name() const override { return name_; }
+
+  void interact(World<D>& w) override {
+    auto& W = w.layers[wall_];
+    const auto& S = w.layers[soil_];
+    Extrapolate ex{W.tensor("stress"), W.vector("normal"), S.tensor("stress"), w.gravity};
+    run_interaction<D>(w.neighbours, wall_, W, {{soil_, &S, 0}}, w.kernel, ex);
+  }
+
+ private:
+  struct Extrapolate {
+    struct Acc {
+      double w = 0.0;
+      Mat3 sw = Mat3::Zero();
+      Vec<D> rho_x = Vec<D>::Zero();
+    };
+    std::vector<Mat3>& stress;
+    const std::vector<Vec<D>>& normal;
+    const std::vector<Mat3>& soil_stress;
+    Vec<D> gravity;
+    Acc initialize(std::size_t) const { return {}; }
+    void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j, const Pair<D>& pr) const {
+      if (normal[i].dot(pr.xij) > 0.0) return;  // the soil behind a thin wall is not ours
+      acc.w += pr.w;
+      acc.sw += pr.w * soil_stress[j];
+      acc.rho_x += s.set->rho[j] * pr.w * pr.xij;
+    }
+    void update(std::size_t i, const Acc& acc) const {
+      stress[i] = acc.w > 0.0 ? Mat3((acc.sw - gravity.dot(acc.rho_x) * Mat3::Identity()) / acc.w) : Mat3::Zero();
+    }
+  };
+  std::string name_;
+  std::size_t wall_, soil_;
+};
+
+}  // namespace geosph

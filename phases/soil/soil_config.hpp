@@ -1,0 +1,56 @@
+// Reads the soil section of a case: density, the constitutive law, viscosity, artificial
+// stress, the damping phase and the initial stress.
+#pragma once
+
+#include <memory>
+
+#include "phases/soil/soil_phase.hpp"
+
+namespace geosph {
+
+struct SoilSetup {
+  double density = 2000.0;
+  bool k0_initial = false;
+  double k0 = 0.5;
+};
+
+template <int D>
+std::unique_ptr<SoilPhase<D>> make_soil_phase(const Config& c, std::size_t layer, const SoilModelRegistry& laws,
+                                              SoilSetup& setup) {
+  SoilParameters p;
+  p.density = c.number("density", Range::positive());
+  setup.density = p.density;
+  const Config lc = c.child("law");
+  const std::string model = lc.string("model");
+  if (!laws.contains(model)) lc.fail("model", laws.unknown_message(model));
+  std::unique_ptr<SoilModel> law;
+  try {
+    law = laws.create(model, lc);
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string(e.what()) + " (soil model '" + model + "')");
+  }
+  const double k = law->bulk_modulus(), g = law->shear_modulus();
+  p.young_modulus = 9.0 * k * g / (3.0 * k + g);
+  const double nu = (3.0 * k - 2.0 * g) / (2.0 * (3.0 * k + g));
+  const Config visc = c.child_or_empty("viscosity");
+  p.alpha = visc.number("alpha", 0.1, Range::non_negative());
+  p.beta = visc.number("beta", 0.0, Range::non_negative());
+  visc.done();
+  const Config as = c.child_or_empty("artificial_stress");
+  p.artificial_stress = as.number("epsilon", 0.5, Range::closed(0.0, 1.0));
+  p.artificial_stress_exponent = as.number("exponent", 2.55, Range::closed(1.0, 10.0));
+  as.done();
+  const Config dmp = c.child_or_empty("damping");
+  p.damping = dmp.number("coefficient", 0.0, Range::closed(0.0, 1.0));
+  p.damping_until = dmp.number("until", 0.0, Range::non_negative());
+  dmp.done();
+  const Config init = c.child_or_empty("initial_stress");
+  const std::string kind = init.choice("model", "k0", {"k0", "none"});
+  setup.k0_initial = kind == "k0";
+  // Elastic K0 = nu / (1 - nu) unless given.
+  setup.k0 = init.number("k0", nu / (1.0 - nu), Range::closed(0.0, 10.0));
+  init.done();
+  return std::make_unique<SoilPhase<D>>(layer, std::move(law), p);
+}
+
+}  // namespace geosph
