@@ -127,6 +127,16 @@ void Hdf5Writer::write_frame(const World<D>& w, int frame) {
     for (const auto& [key, f] : L.scalars()) dataset(lg, key, H5T_NATIVE_DOUBLE, f.data(), n, 1, "-");
     for (const auto& [key, f] : L.vectors())
       dataset(lg, key, H5T_NATIVE_DOUBLE, flatten<D>(f).data(), n, D, "-");
+    // Tensors as N x 9, row-major (xx, xy, xz, yx, ...); stress in Pa, tension positive.
+    for (const auto& [key, f] : L.tensors()) {
+      std::vector<double> flat;
+      flat.reserve(f.size() * 9);
+      for (const auto& t : f)
+        for (int a = 0; a < 3; ++a)
+          for (int b = 0; b < 3; ++b) flat.push_back(t(a, b));
+      const std::string units = key.rfind("stress", 0) == 0 ? "Pa" : (key == "strain_rate" || key == "spin") ? "1/s" : "-";
+      dataset(lg, key, H5T_NATIVE_DOUBLE, flat.data(), n, 9, units);
+    }
     H5Gclose(lg);
   }
   H5Gclose(g);

@@ -66,6 +66,19 @@ void write_vtp(const std::string& path, const ParticleSet<D>& layer) {
   pd->GetPointData()->AddArray(ids);
   for (const auto& [name, f] : layer.scalars()) add_scalars(pd, name, f);
   for (const auto& [name, f] : layer.vectors()) add_vectors<D>(pd, name.c_str(), f);
+  for (const auto& [name, f] : layer.tensors()) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name.c_str());
+    a->SetNumberOfComponents(9);
+    a->SetNumberOfTuples(static_cast<vtkIdType>(f.size()));
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      double t[9];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) t[3 * r + c] = f[i](r, c);
+      a->SetTuple(static_cast<vtkIdType>(i), t);
+    }
+    pd->GetPointData()->AddArray(a);
+  }
   vtkNew<vtkXMLPolyDataWriter> w;
   const std::string tmp = temporary_name(path);
   w->SetFileName(tmp.c_str());
