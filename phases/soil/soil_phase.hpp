@@ -14,6 +14,7 @@
 #include "constitutive/soil/soil_model.hpp"
 #include "core/pair_loop.hpp"
 #include "core/simulation.hpp"
+#include "core/stability.hpp"
 #include "core/solid_layer.hpp"
 #include "core/world.hpp"
 
@@ -91,15 +92,11 @@ class SoilPhase final : public Component<D>, public SolidLayer {
 
   double max_dt(const World<D>& w) const override {
     const auto& L = w.layers[layer_];
-    double v2 = 0.0, a2 = 0.0;
-    for (std::size_t i = 0; i < L.owned(); ++i) {
-      v2 = std::max(v2, L.v[i].squaredNorm());
-      a2 = std::max(a2, L.a[i].squaredNorm());
-    }
+    const auto [v_max, a_max] = max_speed_and_acceleration(L);
     const double h = kernel_h(w.kernel);
     const double c_p = std::sqrt(law_->p_wave_modulus() / p_.density);
-    const double dt_cfl = h / (c_p + std::sqrt(v2));
-    const double dt_force = a2 > 0.0 ? std::sqrt(h / std::sqrt(a2)) : dt_cfl;
+    const double dt_cfl = h / (c_p + v_max);
+    const double dt_force = a_max > 0.0 ? std::sqrt(h / a_max) : dt_cfl;
     return std::min(dt_cfl, dt_force);
   }
 

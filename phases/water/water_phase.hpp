@@ -12,6 +12,7 @@
 #include "core/fluid_layer.hpp"
 #include "core/pair_loop.hpp"
 #include "core/simulation.hpp"
+#include "core/stability.hpp"
 #include "core/world.hpp"
 
 namespace geosph {
@@ -50,14 +51,10 @@ class WaterPhase final : public Component<D>, public FluidLayer {
 
   double max_dt(const World<D>& w) const override {
     const auto& L = w.layers[layer_];
-    double v2 = 0.0, a2 = 0.0;
-    for (std::size_t i = 0; i < L.owned(); ++i) {
-      v2 = std::max(v2, L.v[i].squaredNorm());
-      a2 = std::max(a2, L.a[i].squaredNorm());
-    }
+    const auto [v_max, a_max] = max_speed_and_acceleration(L);
     const double h = kernel_h(w.kernel);
-    const double dt_cfl = h / (c_max_ + std::sqrt(v2));
-    const double dt_force = a2 > 0.0 ? std::sqrt(h / std::sqrt(a2)) : dt_cfl;
+    const double dt_cfl = h / (c_max_ + v_max);
+    const double dt_force = a_max > 0.0 ? std::sqrt(h / a_max) : dt_cfl;
     // Artificial viscosity acts as nu = alpha c h / (2 (D + 2)); explicit diffusion needs
     // dt < h^2 / (2 D nu) with a margin.
     const double nu = params_.alpha * c_max_ * h / (2.0 * (D + 2));
