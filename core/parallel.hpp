@@ -4,8 +4,27 @@
 
 #include <algorithm>
 #include <cstddef>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace geosph {
+
+// Threads a parallel region will have, and this thread's number in it (1 and 0 without OpenMP).
+inline int thread_count() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+inline int thread_index() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
 
 // Smallest i in [0, n) with bad(i), or n when there is none; the same answer on any thread count.
 template <class Pred>

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -10,6 +11,9 @@
 #include "core/vec.hpp"
 
 namespace geosph {
+
+// The XSPH velocity correction: the drift is x += dt (v + this) where a layer carries it.
+inline const std::string kXsphVelocity = "xsph_velocity";
 
 template <int D>
 class ParticleSet {
@@ -21,9 +25,10 @@ class ParticleSet {
   // Particles [0, owned) are integrated here; [owned, size) are halo copies (MPI, later).
   std::size_t owned() const { return size() - halo_count; }
 
-  // Core fields every layer carries.
-  std::vector<Vec<D>> x, v, a, v_shift;  // position, velocity, acceleration, XSPH drift correction
-  std::vector<double> m, rho, drho, p;   // mass, density, its rate, pressure
+  // Core fields every layer carries. (The XSPH drift correction is the named vector
+  // kXsphVelocity, carried only by layers that use it.)
+  std::vector<Vec<D>> x, v, a;          // position, velocity, acceleration
+  std::vector<double> m, rho, drho, p;  // mass, density, its rate, pressure
   std::vector<std::int64_t> id;
   std::size_t halo_count = 0;
 
@@ -53,7 +58,6 @@ class ParticleSet {
     x.push_back(pos);
     v.push_back(vel);
     a.push_back(Vec<D>::Zero());
-    v_shift.push_back(Vec<D>::Zero());
     m.push_back(mass);
     rho.push_back(density);
     drho.push_back(0.0);
@@ -84,7 +88,6 @@ class ParticleSet {
     x.reserve(n);
     v.reserve(n);
     a.reserve(n);
-    v_shift.reserve(n);
     m.reserve(n);
     rho.reserve(n);
     drho.reserve(n);
@@ -99,7 +102,6 @@ class ParticleSet {
     x.resize(n, Vec<D>::Zero());
     v.resize(n, Vec<D>::Zero());
     a.resize(n, Vec<D>::Zero());
-    v_shift.resize(n, Vec<D>::Zero());
     m.resize(n, 0.0);
     rho.resize(n, 0.0);
     drho.resize(n, 0.0);
@@ -111,20 +113,34 @@ class ParticleSet {
   }
 
  private:
+  // In place, one 8-byte word of the element at a time through a word-sized scratch: the extra
+  // memory of a reorder is 8 bytes per particle, not one copy of the largest field (a 3x3 tensor).
   template <class T, class Index>
-  static void gather(std::vector<T>& f, const std::vector<Index>& idx) {
-    std::vector<T> out(idx.size());
+  void gather(std::vector<T>& f, const std::vector<Index>& idx) {
+    static_assert(sizeof(T) % sizeof(std::uint64_t) == 0, "fields are made of 8-byte words");
+    constexpr std::size_t words = sizeof(T) / sizeof(std::uint64_t);
     const long n = static_cast<long>(idx.size());
+    if (scratch_.size() < idx.size()) scratch_.resize(idx.size());
+    auto* base = reinterpret_cast<unsigned char*>(f.data());
+    std::uint64_t* tmp = scratch_.data();
+    for (std::size_t w = 0; w < words; ++w) {
+      const std::size_t offset = w * sizeof(std::uint64_t);
 #pragma omp parallel for schedule(static)
-    for (long k = 0; k < n; ++k) out[k] = f[idx[k]];
-    f.swap(out);
+      for (long k = 0; k < n; ++k)
+        std::memcpy(tmp + k, base + static_cast<std::size_t>(idx[k]) * sizeof(T) + offset,
+                    sizeof(std::uint64_t));
+#pragma omp parallel for schedule(static)
+      for (long k = 0; k < n; ++k)
+        std::memcpy(base + static_cast<std::size_t>(k) * sizeof(T) + offset, tmp + k,
+                    sizeof(std::uint64_t));
+    }
+    f.resize(idx.size());
   }
   template <class Index>
   void apply(const std::vector<Index>& idx) {
     gather(x, idx);
     gather(v, idx);
     gather(a, idx);
-    gather(v_shift, idx);
     gather(m, idx);
     gather(rho, idx);
     gather(drho, idx);
@@ -145,6 +161,7 @@ class ParticleSet {
   std::map<std::string, std::vector<double>> scalars_;
   std::map<std::string, std::vector<Vec<D>>> vectors_;
   std::map<std::string, std::vector<Mat3>> tensors_;
+  std::vector<std::uint64_t> scratch_;  // one word per particle, reused by every reorder
 };
 
 }  // namespace geosph

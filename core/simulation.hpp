@@ -74,7 +74,10 @@ class Simulation {
       auto& L = world.layers[l];
       std::fill(L.a.begin(), L.a.end(), Vec<D>::Zero());
       std::fill(L.drho.begin(), L.drho.end(), 0.0);
-      std::fill(L.v_shift.begin(), L.v_shift.end(), Vec<D>::Zero());
+      if (L.has_vector(kXsphVelocity)) {
+        auto& xsph = L.vector(kXsphVelocity);
+        std::fill(xsph.begin(), xsph.end(), Vec<D>::Zero());
+      }
     }
     for (auto& c : components) c->prepare(world);
     for (auto& c : components) c->interact(world);
@@ -96,12 +99,13 @@ class Simulation {
       auto& L = world.layers[l];
       auto& v_prev = L.vector("velocity_previous");
       auto& rho_prev = L.scalar("density_previous");
+      const Vec<D>* xsph = L.has_vector(kXsphVelocity) ? L.vector(kXsphVelocity).data() : nullptr;
       const double half_dt2 = 0.5 * dt * dt;
       const double step_v = euler ? dt : 2.0 * dt;
       const long n = static_cast<long>(L.owned());
 #pragma omp parallel for schedule(static)
       for (long i = 0; i < n; ++i) {
-        L.x[i] += dt * (L.v[i] + L.v_shift[i]) + half_dt2 * L.a[i];
+        L.x[i] += dt * (xsph ? Vec<D>(L.v[i] + xsph[i]) : L.v[i]) + half_dt2 * L.a[i];
         const Vec<D> v_base = euler ? L.v[i] : v_prev[i];
         const double rho_base = euler ? L.rho[i] : rho_prev[i];
         v_prev[i] = L.v[i];

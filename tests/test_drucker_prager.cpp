@@ -19,11 +19,9 @@ DruckerPrager law(double c = 20e3, double phi = 30, double psi = 0,
 
 void step(const SoilModel& model, Mat3& sigma, const Mat3& L, double dt, double& eps_p) {
   std::vector<Mat3> stress{sigma}, rate{0.5 * (L + L.transpose())}, spin{0.5 * (L - L.transpose())};
-  std::vector<double> state{eps_p};
-  SoilPoints pts{stress, rate, spin, {&state}, 1};
-  model.update(pts, dt);
+  double* state[] = {&eps_p};
+  model.update({stress, rate, spin, state}, dt);
   sigma = stress[0];
-  eps_p = state[0];
 }
 }  // namespace
 
@@ -91,8 +89,7 @@ TEST(DruckerPrager, ElasticInsideTheCone) {
   step(m, sigma, L, 1.0, eps);
   LinearElastic hooke(10e6, 0.3);
   std::vector<Mat3> st{elastic}, rt{0.5 * (L + L.transpose())}, sp{Mat3::Zero()};
-  SoilPoints pts{st, rt, sp, {}, 1};
-  hooke.update(pts, 1.0);
+  hooke.update({st, rt, sp, {}}, 1.0);
   EXPECT_TRUE(sigma.isApprox(st[0], 1e-14));
   EXPECT_EQ(eps, 0.0);
 }
@@ -128,21 +125,27 @@ TEST(DruckerPrager, SimpleShearStaysOnTheYieldLine) {
 TEST(SoilModelRegistry, CreatesLawsAndNamesBadParameters) {
   SoilModelRegistry r("soil model");
   register_soil_models(r);
-  auto ok = r.create("drucker_prager",
-                     Config::load_string("model: drucker_prager\nyoung_modulus: 1e7\nfriction_angle: 30\ncohesion: 2e4\n"));
+  auto ok = r.create(
+      "drucker_prager",
+      Config::load_string(
+          "model: drucker_prager\nyoung_modulus: 1e7\nfriction_angle: 30\ncohesion: 2e4\n"));
   EXPECT_EQ(ok->state_variables(), std::vector<std::string>{"plastic_strain"});
   EXPECT_NEAR(ok->shear_modulus(), 1e7 / 2.6, 1e-6);
   try {
-    r.create("drucker_prager", Config::load_string("model: drucker_prager\nyoung_modulus: 1e7\nfriction_angle: 95\n"));
+    r.create(
+        "drucker_prager",
+        Config::load_string("model: drucker_prager\nyoung_modulus: 1e7\nfriction_angle: 95\n"));
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'friction_angle': expected a number in [0, 89.999], got 95"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "key 'friction_angle': expected a number in [0, 89.999], got 95"),
               std::string::npos)
         << e.what();
   }
   try {
     r.create("drucker_prager",
-             Config::load_string("model: drucker_prager\nyoung_modulus: 1e7\nfriction_angle: 20\ndilatancy_angle: 25\n"));
+             Config::load_string("model: drucker_prager\nyoung_modulus: 1e7\nfriction_angle: "
+                                 "20\ndilatancy_angle: 25\n"));
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("dilatancy_angle"), std::string::npos) << e.what();

@@ -10,13 +10,16 @@ using namespace geosph;
 
 namespace {
 // Principal invariants of a stress: I1, J2, det.
-Eigen::Vector3d invariants(const Mat3& s) { return {s.trace(), sqrt_j2(s), s.determinant()}; }
+Eigen::Vector3d invariants(const Mat3& s) {
+  return {s.trace(), sqrt_j2(s), s.determinant()};
+}
 
-void step(const SoilModel& law, Mat3& sigma, const Mat3& L, double dt, std::vector<double>* state = nullptr) {
+void step(const SoilModel& law, Mat3& sigma, const Mat3& L, double dt,
+          std::vector<double>* state = nullptr) {
   std::vector<Mat3> stress{sigma}, rate{0.5 * (L + L.transpose())}, spin{0.5 * (L - L.transpose())};
   std::vector<double> eps{0.0};
-  SoilPoints pts{stress, rate, spin, {state ? state : &eps}, 1};
-  law.update(pts, dt);
+  double* values[] = {state ? state->data() : eps.data()};
+  law.update({stress, rate, spin, values}, dt);
   sigma = stress[0];
 }
 }  // namespace

@@ -111,10 +111,12 @@ void BM_DruckerPragerRates(benchmark::State& st) {
     strain_rate[i] = Mat3::Zero();
     strain_rate[i](0, 1) = strain_rate[i](1, 0) = 0.01;
   }
-  SoilPoints pts{stress, strain_rate, spin, {&plastic}, n};
-  std::vector<std::vector<double>> state_rate(1, std::vector<double>(n));
+  std::vector<double> plastic_rate(n);
+  double* state[] = {plastic.data()};
+  double* state_rate[] = {plastic_rate.data()};
+  const SoilPoints pts{stress, strain_rate, spin, state};
   for (auto _ : st) {
-    law.rates(pts, rate, state_rate);
+    law.rates(pts, {rate, state_rate});
     benchmark::DoNotOptimize(rate.data());
   }
   st.SetItemsProcessed(st.iterations() * static_cast<long>(n));

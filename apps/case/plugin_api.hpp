@@ -15,7 +15,7 @@
 #include "constitutive/soil/soil_model.hpp"
 
 // Raised whenever PluginRegistries or the interfaces it carries change shape.
-#define GEOSPH_PLUGIN_API_VERSION 1
+#define GEOSPH_PLUGIN_API_VERSION 2
 
 namespace geosph {
 

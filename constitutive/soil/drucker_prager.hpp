@@ -15,10 +15,11 @@ class DruckerPrager final : public SoilModel {
  public:
   enum class Matching { mohr_coulomb_plane_strain, seed_paper };
 
-  DruckerPrager(double young, double poisson, double cohesion, double friction_deg, double dilatancy_deg,
-                Matching matching)
+  DruckerPrager(double young, double poisson, double cohesion, double friction_deg,
+                double dilatancy_deg, Matching matching)
       : k_(young / (3.0 * (1.0 - 2.0 * poisson))), g_(young / (2.0 * (1.0 + poisson))) {
-    const double phi = friction_deg * std::numbers::pi / 180.0, psi = dilatancy_deg * std::numbers::pi / 180.0;
+    const double phi = friction_deg * std::numbers::pi / 180.0,
+                 psi = dilatancy_deg * std::numbers::pi / 180.0;
     const double tpsi = std::tan(psi), tphi = std::tan(phi);
     alpha_psi_ = tpsi / std::sqrt(9.0 + 12.0 * tpsi * tpsi);
     if (matching == Matching::seed_paper) {
@@ -49,33 +50,36 @@ class DruckerPrager final : public SoilModel {
   double k_c() const { return k_c_; }
   double yield(const Mat3& s) const { return sqrt_j2(s) + alpha_phi_ * s.trace() - k_c_; }
 
-  void rates(const SoilPoints& pts, std::vector<Mat3>& rate, std::vector<std::vector<double>>& state_rate) const override {
-    // Equivalent plastic strain rate per unit multiplier: sqrt(2/3 dg:dg), dg = alpha_psi I + s/(2 sqrt J2).
+  void rates(const SoilPoints& pts, const SoilPointRates& out) const override {
+    // Equivalent plastic strain rate per unit multiplier: sqrt(2/3 dg:dg), dg = alpha_psi I + s/(2
+    // sqrt J2).
     const double eq = std::sqrt(2.0 / 3.0 * (3.0 * alpha_psi_ * alpha_psi_ + 0.5));
-#pragma omp parallel for schedule(static) if (pts.count > 512)
-    for (std::size_t i = 0; i < pts.count; ++i) {
+    for (std::size_t i = 0; i < pts.size(); ++i) {
       const Mat3& sigma = pts.stress[i];
       const Mat3& de = pts.strain_rate[i];
       Mat3 r = jaumann_rotation(sigma, pts.spin[i]) + LinearElastic::elastic_rate(de, k_, g_);
       const double lambda = plastic_multiplier(sigma, de);
-      if (lambda > 0.0) r -= lambda * (3.0 * k_ * alpha_psi_ * Mat3::Identity() + g_ / sqrt_j2(sigma) * deviator(sigma));
-      rate[i] = r;
-      state_rate[0][i] = lambda * eq;
+      if (lambda > 0.0)
+        r -= lambda *
+             (3.0 * k_ * alpha_psi_ * Mat3::Identity() + g_ / sqrt_j2(sigma) * deviator(sigma));
+      out.stress[i] = r;
+      out.state[0][i] = lambda * eq;
     }
   }
 
-  void correct(SoilPoints& pts) const override {
-#pragma omp parallel for schedule(static) if (pts.count > 512)
-    for (std::size_t i = 0; i < pts.count; ++i) pts.stress[i] = corrected(pts.stress[i]);
+  void correct(const SoilPoints& pts) const override {
+    for (std::size_t i = 0; i < pts.size(); ++i) pts.stress[i] = corrected(pts.stress[i]);
   }
 
   // lambda_dot at yield, only when positive; zero inside the cone.
   double plastic_multiplier(const Mat3& sigma, const Mat3& de) const {
     const double sj2 = sqrt_j2(sigma);
-    if (sj2 <= 0.0 || yield(sigma) < -1e-10 * (k_c_ + sj2 + std::fabs(alpha_phi_ * sigma.trace()))) return 0.0;
+    if (sj2 <= 0.0 || yield(sigma) < -1e-10 * (k_c_ + sj2 + std::fabs(alpha_phi_ * sigma.trace())))
+      return 0.0;
     const Mat3 s = deviator(sigma);
-    const double l = (3.0 * alpha_phi_ * k_ * de.trace() + g_ / sj2 * (s.array() * de.array()).sum()) /
-                     (9.0 * alpha_phi_ * alpha_psi_ * k_ + g_);
+    const double l =
+        (3.0 * alpha_phi_ * k_ * de.trace() + g_ / sj2 * (s.array() * de.array()).sum()) /
+        (9.0 * alpha_phi_ * alpha_psi_ * k_ + g_);
     return l > 0.0 ? l : 0.0;
   }
 

@@ -1,4 +1,5 @@
-// Hooke's law in rate form with the Jaumann rate: dsigma/dt = w sigma - sigma w + 2G e' + K tr(e) I.
+// Hooke's law in rate form with the Jaumann rate: dsigma/dt = w sigma - sigma w + 2G e' + K tr(e)
+// I.
 #pragma once
 
 #include <cmath>
@@ -23,10 +24,10 @@ class LinearElastic final : public SoilModel {
     return 2.0 * g * (strain_rate - tr / 3.0 * Mat3::Identity()) + k * tr * Mat3::Identity();
   }
 
-  void rates(const SoilPoints& pts, std::vector<Mat3>& rate, std::vector<std::vector<double>>&) const override {
-#pragma omp parallel for schedule(static) if (pts.count > 512)
-    for (std::size_t i = 0; i < pts.count; ++i)
-      rate[i] = jaumann_rotation(pts.stress[i], pts.spin[i]) + elastic_rate(pts.strain_rate[i], k_, g_);
+  void rates(const SoilPoints& pts, const SoilPointRates& out) const override {
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      out.stress[i] =
+          jaumann_rotation(pts.stress[i], pts.spin[i]) + elastic_rate(pts.strain_rate[i], k_, g_);
   }
 
  private:

@@ -14,10 +14,12 @@ struct H5Error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-void write_doubles(hid_t g, const std::string& name, const double* data, hsize_t rows, hsize_t cols) {
+void write_doubles(hid_t g, const std::string& name, const double* data, hsize_t rows,
+                   hsize_t cols) {
   hsize_t dims[2] = {rows, cols};
   hid_t space = H5Screate_simple(2, dims, nullptr);
-  hid_t ds = H5Dcreate2(g, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t ds =
+      H5Dcreate2(g, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   if (ds < 0) throw H5Error("cannot create dataset " + name);
   if (rows * cols > 0 && H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
     throw H5Error("cannot write dataset " + name);
@@ -51,7 +53,8 @@ std::vector<double> flatten(const std::vector<V>& v) {
 }
 
 template <class V, int N>
-void unflatten(const std::vector<double>& f, std::vector<V>& v, hsize_t rows, hsize_t cols, const std::string& name) {
+void unflatten(const std::vector<double>& f, std::vector<V>& v, hsize_t rows, hsize_t cols,
+               const std::string& name) {
   if (cols != static_cast<hsize_t>(N)) throw H5Error("dataset " + name + " has the wrong width");
   v.resize(rows);
   for (hsize_t i = 0; i < rows; ++i)
@@ -121,7 +124,6 @@ void write_checkpoint(const std::string& path, const World<D>& w, const StateMap
       write_doubles(g, "x", flatten<Vec<D>, D>(L.x).data(), n, D);
       write_doubles(g, "v", flatten<Vec<D>, D>(L.v).data(), n, D);
       write_doubles(g, "a", flatten<Vec<D>, D>(L.a).data(), n, D);
-      write_doubles(g, "v_shift", flatten<Vec<D>, D>(L.v_shift).data(), n, D);
       write_doubles(g, "m", L.m.data(), n, 1);
       write_doubles(g, "rho", L.rho.data(), n, 1);
       write_doubles(g, "drho", L.drho.data(), n, 1);
@@ -132,7 +134,8 @@ void write_checkpoint(const std::string& path, const World<D>& w, const StateMap
       for (const auto& [k, v] : L.scalars()) write_doubles(s, k, v.data(), n, 1);
       H5Gclose(s);
       hid_t vv = H5Gcreate2(g, "vectors", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-      for (const auto& [k, v] : L.vectors()) write_doubles(vv, k, flatten<Vec<D>, D>(v).data(), n, D);
+      for (const auto& [k, v] : L.vectors())
+        write_doubles(vv, k, flatten<Vec<D>, D>(v).data(), n, D);
       H5Gclose(vv);
       hid_t t = H5Gcreate2(g, "tensors", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
       for (const auto& [k, v] : L.tensors()) write_doubles(t, k, flatten<Mat3, 9>(v).data(), n, 9);
@@ -160,8 +163,8 @@ void read_checkpoint(const std::string& path, World<D>& w, StateMap& state) {
   if (f < 0) throw std::runtime_error(path + ": cannot open the checkpoint");
   try {
     if (static_cast<int>(read_attr(f, "dimension")) != D)
-      throw H5Error("it was written by a " + std::to_string(static_cast<int>(read_attr(f, "dimension"))) +
-                    "D case");
+      throw H5Error("it was written by a " +
+                    std::to_string(static_cast<int>(read_attr(f, "dimension"))) + "D case");
     hid_t layers = H5Gopen2(f, "layers", H5P_DEFAULT);
     if (layers < 0) throw H5Error("no layers group");
     const auto names = children(layers);
@@ -179,8 +182,6 @@ void read_checkpoint(const std::string& path, World<D>& w, StateMap& state) {
       unflatten<Vec<D>, D>(v, L.v, rows, cols, "v");
       auto a = read_doubles(g, "a", rows, cols);
       unflatten<Vec<D>, D>(a, L.a, rows, cols, "a");
-      auto vs = read_doubles(g, "v_shift", rows, cols);
-      unflatten<Vec<D>, D>(vs, L.v_shift, rows, cols, "v_shift");
       L.m = read_doubles(g, "m", rows, cols);
       L.rho = read_doubles(g, "rho", rows, cols);
       L.drho = read_doubles(g, "drho", rows, cols);
@@ -228,8 +229,10 @@ void read_checkpoint(const std::string& path, World<D>& w, StateMap& state) {
   H5Fclose(f);
 }
 
-template void write_checkpoint<2>(const std::string&, const World<2>&, const StateMap&, const std::string&);
-template void write_checkpoint<3>(const std::string&, const World<3>&, const StateMap&, const std::string&);
+template void write_checkpoint<2>(const std::string&, const World<2>&, const StateMap&,
+                                  const std::string&);
+template void write_checkpoint<3>(const std::string&, const World<3>&, const StateMap&,
+                                  const std::string&);
 template void read_checkpoint<2>(const std::string&, World<2>&, StateMap&);
 template void read_checkpoint<3>(const std::string&, World<3>&, StateMap&);
 

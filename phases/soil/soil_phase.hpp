@@ -2,17 +2,23 @@
 // stress tensor, velocity gradient -> strain rate and spin, stress from a law of the registry
 // (Jaumann rate), Monaghan artificial viscosity, artificial stress against tensile instability,
 // and an optional damping phase for the geostatic state. Stress is 3x3 (plane strain in 2D).
+// The velocity gradient and the artificial stress live only within a step (rates -> update, no
+// reorder between), so they are layer scratch, D x D, not particle fields.
 #pragma once
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "constitutive/soil/soil_model.hpp"
 #include "core/pair_loop.hpp"
+#include "core/parallel.hpp"
 #include "core/simulation.hpp"
 #include "core/solid_layer.hpp"
 #include "core/stability.hpp"
@@ -33,8 +39,15 @@ struct SoilParameters {
 template <int D>
 class SoilPhase final : public Component<D>, public SolidLayer {
  public:
+  using MatD = Eigen::Matrix<double, D, D>;
+
   SoilPhase(std::size_t layer, std::unique_ptr<SoilModel> law, SoilParameters p)
-      : layer_(layer), law_(std::move(law)), p_(p) {}
+      : layer_(layer), law_(std::move(law)), p_(p), state_names_(law_->state_variables()) {
+    if (state_names_.size() > kMaxState)
+      throw std::invalid_argument("a soil law may declare at most " + std::to_string(kMaxState) +
+                                  " state variables; this one declares " +
+                                  std::to_string(state_names_.size()));
+  }
 
   std::string name() const override { return "soil"; }
   std::size_t layer() const override { return layer_; }
@@ -43,15 +56,13 @@ class SoilPhase final : public Component<D>, public SolidLayer {
   }
   const SoilModel& law() const { return *law_; }
 
-  // Declares the fields this layer carries: stress, its rates, and the law's state variables.
+  // Declares the fields this layer carries: stress, its previous step (Verlet), displacement,
+  // and the law's state variables.
   void declare_fields(ParticleSet<D>& L) const {
     L.add_tensor("stress");
     L.add_tensor("stress_previous");
-    L.add_tensor("strain_rate");
-    L.add_tensor("spin");
     L.add_vector("displacement");
-    if (p_.artificial_stress > 0.0) L.add_tensor("artificial_stress");
-    for (const auto& s : law_->state_variables()) L.add_scalar(s);
+    for (const auto& s : state_names_) L.add_scalar(s);
   }
 
   void prepare(World<D>& w) override {
@@ -71,32 +82,69 @@ class SoilPhase final : public Component<D>, public SolidLayer {
   void before_drift(World<D>& w) override {
     auto& L = w.layers[layer_];
     shift_displacement(L, -1.0);
-    const auto names = law_->state_variables();
-    std::vector<std::vector<double>*> state;
-    for (const auto& s : names) state.push_back(&L.scalar(s));
+    const std::size_t n = L.owned(), n_state = state_names_.size();
+    std::vector<double>* state[kMaxState];
+    for (std::size_t k = 0; k < n_state; ++k) state[k] = &L.scalar(state_names_[k]);
     auto& sigma = L.tensor("stress");
     auto& sigma_prev = L.tensor("stress_previous");
-    SoilPoints pts{sigma, L.tensor("strain_rate"), L.tensor("spin"), state, L.owned()};
-    rate_.resize(L.owned());
-    state_rate_.resize(names.size());
-    for (auto& r : state_rate_) r.assign(L.owned(), 0.0);
-    law_->rates(pts, rate_, state_rate_);
-    const double step = w.euler_step ? w.dt : 2.0 * w.dt;
-    const long n = static_cast<long>(L.owned());
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; ++i) {
-      const Mat3 base = w.euler_step ? sigma[i] : sigma_prev[i];
-      sigma_prev[i] = sigma[i];
-      sigma[i] = base + step * rate_[i];
+    const bool euler = w.euler_step;
+    const double step = euler ? w.dt : 2.0 * w.dt, dt = w.dt;
+    const long batches = static_cast<long>((n + kBatch - 1) / kBatch);
+    batch_.resize(static_cast<std::size_t>(thread_count()));
+#pragma omp parallel
+    {
+      Batch& b = batch_[static_cast<std::size_t>(thread_index())];
+#pragma omp for schedule(static)
+      for (long c = 0; c < batches; ++c) {
+        const std::size_t i0 = static_cast<std::size_t>(c) * kBatch;
+        const std::size_t count = std::min(kBatch, n - i0);
+        for (std::size_t k = 0; k < count; ++k) {
+          Mat3 grad = Mat3::Zero();
+          grad.template topLeftCorner<D, D>() = velocity_gradient_[i0 + k];
+          b.strain_rate[k] = 0.5 * (grad + grad.transpose());
+          b.spin[k] = 0.5 * (grad - grad.transpose());
+        }
+        for (std::size_t k = 0; k < n_state; ++k) {
+          b.state[k] = state[k]->data() + i0;
+          b.state_rate[k] = b.state_rate_values[k].data();
+        }
+        const SoilPoints pts{{sigma.data() + i0, count},
+                             {b.strain_rate.data(), count},
+                             {b.spin.data(), count},
+                             {b.state.data(), n_state}};
+        law_->rates(pts, {{b.stress_rate.data(), count}, {b.state_rate.data(), n_state}});
+        // The stress advances like the density, in the same Verlet sequence: sigma_{n+1} =
+        // sigma_{n-1} + 2 dt rate_n (Euler on reset steps), then the law's correction. (A
+        // forward-Euler stress beside Verlet velocities grows an oscillation.)
+        for (std::size_t k = 0; k < count; ++k) {
+          const std::size_t i = i0 + k;
+          const Mat3 base = euler ? sigma[i] : sigma_prev[i];
+          sigma_prev[i] = sigma[i];
+          sigma[i] = base + step * b.stress_rate[k];
+        }
+        // State variables only grow (plastic strain): a forward step is enough.
+        for (std::size_t v = 0; v < n_state; ++v)
+          for (std::size_t k = 0; k < count; ++k) b.state[v][k] += dt * b.state_rate[v][k];
+        law_->correct(pts);
+      }
     }
-    // State variables only grow (plastic strain): a forward step is enough.
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      auto& var = *state[k];
-      const auto& rate = state_rate_[k];
-#pragma omp parallel for schedule(static)
-      for (long i = 0; i < n; ++i) var[i] += w.dt * rate[i];
-    }
-    law_->correct(pts);
+  }
+
+  // The velocity gradient is a rate like the acceleration: a restart continues from it.
+  void save_state(StateMap& s) const override {
+    auto& out = s[state_key()];
+    out.resize(velocity_gradient_.size() * D * D);
+    for (std::size_t i = 0; i < velocity_gradient_.size(); ++i)
+      Eigen::Map<MatD>(out.data() + i * D * D) = velocity_gradient_[i];
+  }
+  void load_state(const StateMap& s) override {
+    const auto it = s.find(state_key());
+    if (it == s.end() || it->second.size() % (D * D) != 0)
+      throw std::runtime_error("the checkpoint has no soil velocity gradient (" + state_key() +
+                               "): it was written by an older geosph; start the run again");
+    velocity_gradient_.resize(it->second.size() / (D * D));
+    for (std::size_t i = 0; i < velocity_gradient_.size(); ++i)
+      velocity_gradient_[i] = Eigen::Map<const MatD>(it->second.data() + i * D * D);
   }
 
   void after_drift(World<D>& w) override {
@@ -122,15 +170,29 @@ class SoilPhase final : public Component<D>, public SolidLayer {
     for (long i = 0; i < n; ++i) u[i] += sign * L.x[i];
   }
 
+  std::string state_key() const {
+    return "soil." + std::to_string(layer_) + ".velocity_gradient";
+  }
+
   struct Wall {
     std::size_t layer;
     bool free_slip;
   };
 
+  // A thread's batch of material points for the law: a few dozen, so the scratch stays in cache
+  // and costs nothing per particle.
+  static constexpr std::size_t kBatch = 64, kMaxState = 8;
+  struct Batch {
+    std::array<Mat3, kBatch> strain_rate, spin, stress_rate;
+    std::array<std::array<double, kBatch>, kMaxState> state_rate_values;
+    std::array<double*, kMaxState> state, state_rate;
+  };
+
   // R = -eps sigma_a / rho^2 along principal directions with tensile sigma_a only (Gray et al.).
-  void artificial_stress(ParticleSet<D>& L) const {
-    auto& sigma = L.tensor("stress");
-    auto& R = L.tensor("artificial_stress");
+  void artificial_stress(ParticleSet<D>& L) {
+    const auto& sigma = L.tensor("stress");
+    auto& R = artificial_stress_;
+    R.resize(L.size());
     const long n = static_cast<long>(L.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
@@ -139,16 +201,20 @@ class SoilPhase final : public Component<D>, public SolidLayer {
       Eigen::Vector3d r = Eigen::Vector3d::Zero();
       for (int k = 0; k < 3; ++k)
         if (s[k] > 0.0) r[k] = -p_.artificial_stress * s[k] / (L.rho[i] * L.rho[i]);
-      R[i] = es.eigenvectors() * r.asDiagonal() * es.eigenvectors().transpose();
+      const Mat3 full = es.eigenvectors() * r.asDiagonal() * es.eigenvectors().transpose();
+      R[i] = full.template topLeftCorner<D, D>();  // only the in-plane part enters the pairs
     }
   }
 
   std::size_t layer_;
   std::unique_ptr<SoilModel> law_;
   SoilParameters p_;
+  std::vector<std::string> state_names_;
   std::vector<Wall> walls_;
-  std::vector<Mat3> rate_;  // scratch, kept to avoid allocating each step
-  std::vector<std::vector<double>> state_rate_;
+  // Step scratch, reused: the velocity gradient (interact -> before_drift), the artificial
+  // stress (prepare -> interact), one law batch per thread.
+  std::vector<MatD> velocity_gradient_, artificial_stress_;
+  std::vector<Batch> batch_;
 };
 
 template <int D>
@@ -167,10 +233,9 @@ struct SoilRates {
   };
   ParticleSet<D>& self;
   const std::vector<Mat3>& sigma;
-  std::vector<Mat3>& strain_rate;
-  std::vector<Mat3>& spin;
+  std::vector<MatD>& velocity_gradient;
   const std::vector<SourceFields>& fields;
-  const std::vector<Mat3>* art;  // null when artificial stress is off
+  const std::vector<MatD>* art;  // null when artificial stress is off
   const SoilParameters& prm;
   Vec<D> gravity;
   double h, c, w_dx, damping;  // damping: xi sqrt(E / (rho h^2)), 0 when off
@@ -201,7 +266,7 @@ struct SoilRates {
     }
     if (art && sf.soil) {
       const double f = std::pow(pr.w / w_dx, prm.artificial_stress_exponent);
-      stress += f * ((*art)[i] + (*art)[j]).template topLeftCorner<D, D>();
+      stress += f * ((*art)[i] + (*art)[j]);
     }
     acc.a += mj * stress * pr.grad_w;
   }
@@ -209,10 +274,7 @@ struct SoilRates {
   void update(std::size_t i, const Acc& acc) const {
     self.a[i] += acc.a + gravity - damping * self.v[i];
     self.drho[i] += acc.drho;
-    Mat3 L = Mat3::Zero();
-    L.template topLeftCorner<D, D>() = acc.grad_v;
-    strain_rate[i] = 0.5 * (L + L.transpose());
-    spin[i] = 0.5 * (L - L.transpose());
+    velocity_gradient[i] = acc.grad_v;
   }
 };
 
@@ -231,12 +293,12 @@ void SoilPhase<D>::interact(World<D>& w) {
   const double damping = (p_.damping > 0.0 && w.t < p_.damping_until)
                              ? p_.damping * std::sqrt(p_.young_modulus / (p_.density * h * h))
                              : 0.0;
+  velocity_gradient_.resize(L.owned());
   SoilRates<D> rates{L,
                      L.tensor("stress"),
-                     L.tensor("strain_rate"),
-                     L.tensor("spin"),
+                     velocity_gradient_,
                      fields,
-                     p_.artificial_stress > 0.0 ? &L.tensor("artificial_stress") : nullptr,
+                     p_.artificial_stress > 0.0 ? &artificial_stress_ : nullptr,
                      p_,
                      w.gravity,
                      h,

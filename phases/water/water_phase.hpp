@@ -44,6 +44,7 @@ class WaterPhase final : public Component<D>, public FluidLayer {
 
   void prepare(World<D>& w) override {
     auto& L = w.layers[layer_];
+    if (!L.has_vector(kXsphVelocity)) L.add_vector(kXsphVelocity);  // zero until the rates fill it
     c_max_ = eos_->update_pressure(L.rho, L.p, L.size());
     check_density(w, L);
   }
@@ -99,6 +100,7 @@ struct WaterRates {
     double drho = 0.0;
   };
   ParticleSet<D>& self;
+  std::vector<Vec<D>>& xsph;  // the layer's XSPH velocity correction
   const WaterParameters& prm;
   const std::vector<RepulsiveWall>& repulsive;  // indexed by Source::tag - 2
   Vec<D> gravity;
@@ -146,7 +148,7 @@ struct WaterRates {
   void update(std::size_t i, const Acc& acc) const {
     self.a[i] += acc.a + gravity;
     self.drho[i] += acc.drho;
-    self.v_shift[i] += acc.shift;
+    xsph[i] += acc.shift;
   }
 };
 
@@ -160,6 +162,7 @@ void WaterPhase<D>::interact(World<D>& w) {
     sources.push_back(
         {repulsive_[r].layer, &w.layers[repulsive_[r].layer], static_cast<int>(2 + r)});
   WaterRates<D> rates{L,
+                      L.vector(kXsphVelocity),
                       params_,
                       repulsive_,
                       w.gravity,

@@ -26,9 +26,8 @@ class VonMises final : public geosph::SoilModel {
   double bulk_modulus() const override { return k_; }
   double shear_modulus() const override { return g_; }
 
-  void rates(const geosph::SoilPoints& pts, std::vector<Mat3>& rate,
-             std::vector<std::vector<double>>& state_rate) const override {
-    for (std::size_t i = 0; i < pts.count; ++i) {
+  void rates(const geosph::SoilPoints& pts, const geosph::SoilPointRates& out) const override {
+    for (std::size_t i = 0; i < pts.size(); ++i) {
       const Mat3& sigma = pts.stress[i];
       const Mat3& de = pts.strain_rate[i];
       Mat3 r = geosph::jaumann_rotation(sigma, pts.spin[i]) +
@@ -40,13 +39,13 @@ class VonMises final : public geosph::SoilModel {
         lambda = std::max((s.array() * de.array()).sum() / sj2, 0.0);
         r -= lambda * g_ / sj2 * s;
       }
-      rate[i] = r;
-      state_rate[0][i] = lambda;
+      out.stress[i] = r;
+      out.state[0][i] = lambda;
     }
   }
 
-  void correct(geosph::SoilPoints& pts) const override {
-    for (std::size_t i = 0; i < pts.count; ++i) {
+  void correct(const geosph::SoilPoints& pts) const override {
+    for (std::size_t i = 0; i < pts.size(); ++i) {
       const double sj2 = geosph::sqrt_j2(pts.stress[i]);
       if (sj2 > s_u_) {
         const double mean = pts.stress[i].trace() / 3.0;
