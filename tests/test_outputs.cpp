@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include "apps/case/run_case.hpp"
 
@@ -38,12 +39,14 @@ TEST(Outputs, RunWritesParaViewHdf5ProbesAndSummary) {
   for (const auto& e : fs::directory_iterator(d))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
   const std::string pvd = read(d / "sheet_pile.pvd");
-  EXPECT_NE(pvd.find("<DataSet timestep=\"0\" part=\"0\" file=\"sheet_pile_water_00000.vtp\"/>"), std::string::npos);
+  EXPECT_NE(pvd.find("<DataSet timestep=\"0\" part=\"0\" file=\"sheet_pile_water_00000.vtp\"/>"),
+            std::string::npos);
   const std::string csv = read(d / "probes.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,level_left,level_right,volume,escaped");
   const std::string summary = read(d / "summary.json");
-  for (const char* key : {"\"particles\"", "\"steps\"", "\"wall_seconds\"", "\"particle_steps_per_second\"",
-                          "\"results\"", "\"level_difference\"", "\"pile_crossings\""})
+  for (const char* key :
+       {"\"particles\"", "\"steps\"", "\"wall_seconds\"", "\"particle_steps_per_second\"",
+        "\"results\"", "\"level_difference\"", "\"pile_crossings\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
   EXPECT_GT(out.report.steps, 0u);
   const std::string resolved = read(d / "sheet_pile.resolved.yaml");
@@ -57,7 +60,8 @@ TEST(Outputs, ResultsDoNotDependOnTheThreadCount) {
     CaseRequest rq;
     rq.file = sheet_pile;
     rq.overrides = {"particles.dx=0.04", "time.end=0.3", "output.vtk=false", "output.hdf5=false"};
-    rq.out_dir = (fs::path(testing::TempDir()) / ("geosph_threads_" + std::to_string(threads))).string();
+    rq.out_dir =
+        (fs::path(testing::TempDir()) / ("geosph_threads_" + std::to_string(threads))).string();
     rq.quiet = true;
     rq.threads = threads;
     return run_case(rq);
@@ -79,7 +83,8 @@ TEST(CommandLine, ExitCodesAndMessages) {
   EXPECT_NE(read(log).find("tait"), std::string::npos);
   EXPECT_EQ(run("check " + sheet_pile), 0);
   EXPECT_EQ(run("check " + sheet_pile + " --set particles.dx=-1"), 2);
-  EXPECT_NE(read(log).find("--set particles.dx: key 'particles.dx': expected a number > 0"), std::string::npos)
+  EXPECT_NE(read(log).find("--set particles.dx: key 'particles.dx': expected a number > 0"),
+            std::string::npos)
       << read(log);
   EXPECT_EQ(run("run"), 2);
   EXPECT_EQ(run("frobnicate"), 2);
@@ -93,10 +98,11 @@ TEST(CommandLine, ExitCodesAndMessages) {
   EXPECT_EQ(read(log), "");  // --quiet prints nothing
   EXPECT_TRUE(fs::exists(fs::path(out) / "summary.json"));
   // A run that blows up stops with a message naming the particle, and exits 1.
-  EXPECT_EQ(run("run " + sheet_pile + " --quiet --out " + out +
-                " --set particles.dx=0.04 --set time.end=1 --set time.cfl=0.99 --set time.dt_max=0.01"
-                " --set water.eos.sound_speed=3"),
-            1);
+  EXPECT_EQ(
+      run("run " + sheet_pile + " --quiet --out " + out +
+          " --set particles.dx=0.04 --set time.end=1 --set time.cfl=0.99 --set time.dt_max=0.01"
+          " --set water.eos.sound_speed=3"),
+      1);
   const std::string stopped = read(log);
   EXPECT_NE(stopped.find("run stopped: step"), std::string::npos) << stopped;
   EXPECT_NE(stopped.find("layer 'water' particle id"), std::string::npos) << stopped;
@@ -109,4 +115,32 @@ TEST(CommandLine, ExitCodesAndMessages) {
     snapshot = snapshot || e.path().filename().string().rfind("snapshot_", 0) == 0;
   EXPECT_TRUE(snapshot);
   EXPECT_EQ(run("plot /nonexistent-folder"), 2);
+}
+
+// geosph-bench: one JSON line per thread count, the runs alternating, the fastest reported.
+TEST(CommandLine, BenchPrintsOneLinePerThreadCount) {
+  const std::string bench = GEOSPH_BENCH_BINARY;
+  const std::string log = (fs::path(testing::TempDir()) / "geosph_bench.log").string();
+  const std::string dam_break = std::string(GEOSPH_SOURCE_DIR) + "/cases/bench/dam_break_2d.yaml";
+  auto run = [&](const std::string& args) {
+    return WEXITSTATUS(std::system((bench + " " + args + " > " + log + " 2>&1").c_str()));
+  };
+  ASSERT_EQ(run(dam_break + " --steps 3 --threads 1,2 --repeat 2 --set particles.dx=0.05"), 0);
+  std::istringstream lines(read(log));
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(lines, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 2u) << read(log);
+  for (const char* key :
+       {"\"particles\": ", "\"steps\": 3", "\"particle_steps_per_second\": ", "\"ns_per_pair\": ",
+        "\"bytes_per_particle\": ", "\"repeats\": 2", "\"speedup_over_first\": "})
+    for (const auto& row : rows)
+      EXPECT_NE(row.find(key), std::string::npos) << key << " in " << row;
+  EXPECT_NE(rows[0].find("\"threads\": 1"), std::string::npos);
+  EXPECT_NE(rows[1].find("\"threads\": 2"), std::string::npos);
+  EXPECT_NE(rows[0].find("\"speedup_over_first\": 1.000"), std::string::npos);
+  EXPECT_EQ(run(dam_break + " --threads 0"), 2);
+  EXPECT_EQ(run(dam_break + " --threads one"), 2);
+  EXPECT_EQ(run(dam_break + " --repeat 0"), 2);
+  EXPECT_EQ(run("/nonexistent.yaml"), 2);
+  EXPECT_NE(read(log).find("/nonexistent.yaml"), std::string::npos);
 }
