@@ -72,11 +72,13 @@ class Simulation {
     for (std::size_t l = 0; l < world.layers.size(); ++l) {
       if (!world.integrated[l]) continue;
       auto& L = world.layers[l];
-      std::fill(L.a.begin(), L.a.end(), Vec<D>::Zero());
-      std::fill(L.drho.begin(), L.drho.end(), 0.0);
-      if (L.has_vector(kXsphVelocity)) {
-        auto& xsph = L.vector(kXsphVelocity);
-        std::fill(xsph.begin(), xsph.end(), Vec<D>::Zero());
+      Vec<D>* xsph = L.has_vector(kXsphVelocity) ? L.vector(kXsphVelocity).data() : nullptr;
+      const long n = static_cast<long>(L.size());
+#pragma omp parallel for schedule(static)
+      for (long i = 0; i < n; ++i) {
+        L.a[i].setZero();
+        L.drho[i] = 0.0;
+        if (xsph) xsph[i].setZero();
       }
     }
     for (auto& c : components) c->prepare(world);
