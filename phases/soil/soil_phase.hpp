@@ -193,17 +193,36 @@ class SoilPhase final : public Component<D>, public SolidLayer {
     const auto& sigma = L.tensor("stress");
     auto& R = artificial_stress_;
     R.resize(L.size());
+    tensile_.resize(L.size());
     const long n = static_cast<long>(L.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
+      tensile_[i] = 0;
+      R[i].setZero();
+      if (surely_compressive(sigma[i])) continue;  // most soil: no eigen-solve, R = 0
       Eigen::SelfAdjointEigenSolver<Mat3> es(sigma[i]);
       const Eigen::Vector3d s = es.eigenvalues();
       Eigen::Vector3d r = Eigen::Vector3d::Zero();
       for (int k = 0; k < 3; ++k)
         if (s[k] > 0.0) r[k] = -p_.artificial_stress * s[k] / (L.rho[i] * L.rho[i]);
+      if (r.isZero(0.0)) continue;
       const Mat3 full = es.eigenvectors() * r.asDiagonal() * es.eigenvectors().transpose();
       R[i] = full.template topLeftCorner<D, D>();  // only the in-plane part enters the pairs
+      tensile_[i] = 1;
     }
+  }
+
+  // Gershgorin: every principal stress is below zero (with a margin far above rounding) when
+  // each row's diagonal plus its off-diagonal magnitudes is.
+  static bool surely_compressive(const Mat3& sigma) {
+    const double margin = 1e-12 * sigma.cwiseAbs().maxCoeff();
+    for (int k = 0; k < 3; ++k) {
+      double bound = sigma(k, k);
+      for (int l = 0; l < 3; ++l)
+        if (l != k) bound += std::fabs(sigma(k, l));
+      if (!(bound < -margin)) return false;
+    }
+    return true;
   }
 
   std::size_t layer_;
@@ -214,6 +233,7 @@ class SoilPhase final : public Component<D>, public SolidLayer {
   // Step scratch, reused: the velocity gradient (interact -> before_drift), the artificial
   // stress (prepare -> interact), one law batch per thread.
   std::vector<MatD> velocity_gradient_, artificial_stress_;
+  std::vector<std::uint8_t> tensile_;  // 1 where the artificial stress is not zero
   std::vector<Batch> batch_;
 };
 
@@ -236,6 +256,7 @@ struct SoilRates {
   std::vector<MatD>& velocity_gradient;
   const std::vector<SourceFields>& fields;
   const std::vector<MatD>* art;  // null when artificial stress is off
+  const std::uint8_t* tensile;   // where art is not zero: the pair term (a pow) only there
   const SoilParameters& prm;
   Vec<D> gravity;
   double h, c, w_dx, damping;  // damping: xi sqrt(E / (rho h^2)), 0 when off
@@ -264,7 +285,7 @@ struct SoilRates {
       stress -=
           MatD::Identity() * ((-prm.alpha * c * mu + prm.beta * mu * mu) / (0.5 * (rho_i + rho_j)));
     }
-    if (art && sf.soil) {
+    if (art && sf.soil && (tensile[i] | tensile[j])) {
       const double f = std::pow(pr.w / w_dx, prm.artificial_stress_exponent);
       stress += f * ((*art)[i] + (*art)[j]);
     }
@@ -299,6 +320,7 @@ void SoilPhase<D>::interact(World<D>& w) {
                      velocity_gradient_,
                      fields,
                      p_.artificial_stress > 0.0 ? &artificial_stress_ : nullptr,
+                     tensile_.data(),
                      p_,
                      w.gravity,
                      h,
