@@ -14,10 +14,10 @@ namespace geosph {
 
 template <int D>
 struct Pair {
-  Vec<D> xij;      // x_i - x_j
-  double r;        // |x_ij|
-  double w;        // W_ij
-  Vec<D> grad_w;   // grad_i W_ij
+  Vec<D> xij;     // x_i - x_j
+  double r;       // |x_ij|
+  double w;       // W_ij
+  Vec<D> grad_w;  // grad_i W_ij
 };
 
 // One source layer of an interaction; `tag` lets the interaction tell source kinds apart.
@@ -29,10 +29,13 @@ struct Source {
 };
 
 template <int D, class Kern, class Interaction>
-void run_interaction_with(const NeighbourSearch<D>& ns, std::size_t dst_layer, const ParticleSet<D>& dst,
-                     const std::vector<Source<D>>& sources, const Kern& kernel, Interaction& in) {
+void run_interaction_with(const NeighbourSearch<D>& ns, std::size_t dst_layer,
+                          const ParticleSet<D>& dst, const std::vector<Source<D>>& sources,
+                          const Kern& kernel, Interaction& in) {
   const long n = static_cast<long>(dst.owned());
-#pragma omp parallel for schedule(static)
+  // Dynamic blocks: the work per particle is uneven (walls, free surfaces, the soil's tensile
+  // pairs gather at the top), and a static half each left one thread waiting (soil 1.56x -> 1.88x).
+#pragma omp parallel for schedule(dynamic, 1024)
   for (long ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     auto acc = in.initialize(i);
@@ -56,7 +59,8 @@ template <int D, class Interaction>
 void run_interaction(const NeighbourSearch<D>& ns, std::size_t dst_layer, const ParticleSet<D>& dst,
                      const std::vector<Source<D>>& sources, const Kernel<D>& kernel,
                      Interaction& in) {
-  std::visit([&](const auto& k) { run_interaction_with<D>(ns, dst_layer, dst, sources, k, in); }, kernel);
+  std::visit([&](const auto& k) { run_interaction_with<D>(ns, dst_layer, dst, sources, k, in); },
+             kernel);
 }
 
 }  // namespace geosph
