@@ -10,7 +10,9 @@
 namespace geosph {
 
 namespace {
-std::string part_name(const std::string& p) { return p + ".part"; }
+std::string part_name(const std::string& p) {
+  return p + ".part";
+}
 
 void string_attribute(hid_t obj, const char* name, const std::string& value) {
   hid_t type = H5Tcopy(H5T_C_S1);
@@ -108,6 +110,15 @@ void Hdf5Writer::close() {
   if (ec) throw std::runtime_error("cannot move " + part_name(path_) + " to " + path_);
 }
 
+// Units of the named fields geosph declares; a law's or a plugin's own fields stay "-".
+static std::string field_units(const std::string& key) {
+  if (key.rfind("stress", 0) == 0) return "Pa";
+  if (key == "displacement") return "m";
+  if (key == "xsph_velocity" || key == "velocity_previous") return "m/s";
+  if (key == "density_previous") return "kg/m^3";
+  return "-";
+}
+
 template <int D>
 void Hdf5Writer::write_frame(const World<D>& w, int frame) {
   char name[32];
@@ -124,9 +135,10 @@ void Hdf5Writer::write_frame(const World<D>& w, int frame) {
     dataset(lg, "rho", H5T_NATIVE_DOUBLE, L.rho.data(), n, 1, "kg/m^3");
     dataset(lg, "m", H5T_NATIVE_DOUBLE, L.m.data(), n, 1, "kg");
     dataset(lg, "id", H5T_NATIVE_INT64, L.id.data(), n, 1, "-");
-    for (const auto& [key, f] : L.scalars()) dataset(lg, key, H5T_NATIVE_DOUBLE, f.data(), n, 1, "-");
+    for (const auto& [key, f] : L.scalars())
+      dataset(lg, key, H5T_NATIVE_DOUBLE, f.data(), n, 1, field_units(key));
     for (const auto& [key, f] : L.vectors())
-      dataset(lg, key, H5T_NATIVE_DOUBLE, flatten<D>(f).data(), n, D, "-");
+      dataset(lg, key, H5T_NATIVE_DOUBLE, flatten<D>(f).data(), n, D, field_units(key));
     // Tensors as N x 9, row-major (xx, xy, xz, yx, ...); stress in Pa, tension positive.
     for (const auto& [key, f] : L.tensors()) {
       std::vector<double> flat;
@@ -134,8 +146,7 @@ void Hdf5Writer::write_frame(const World<D>& w, int frame) {
       for (const auto& t : f)
         for (int a = 0; a < 3; ++a)
           for (int b = 0; b < 3; ++b) flat.push_back(t(a, b));
-      const std::string units = key.rfind("stress", 0) == 0 ? "Pa" : (key == "strain_rate" || key == "spin") ? "1/s" : "-";
-      dataset(lg, key, H5T_NATIVE_DOUBLE, flat.data(), n, 9, units);
+      dataset(lg, key, H5T_NATIVE_DOUBLE, flat.data(), n, 9, field_units(key));
     }
     H5Gclose(lg);
   }
