@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/hdf5_helpers.hpp"
 
 namespace geosph {
 
@@ -44,29 +45,12 @@ std::vector<double> read_doubles(hid_t g, const std::string& name, hsize_t& rows
 }
 
 template <class V, int N>
-std::vector<double> flatten(const std::vector<V>& v) {
-  std::vector<double> out;
-  out.reserve(v.size() * N);
-  for (const auto& e : v)
-    for (int k = 0; k < N; ++k) out.push_back(e.data()[k]);
-  return out;
-}
-
-template <class V, int N>
 void unflatten(const std::vector<double>& f, std::vector<V>& v, hsize_t rows, hsize_t cols,
                const std::string& name) {
   if (cols != static_cast<hsize_t>(N)) throw H5Error("dataset " + name + " has the wrong width");
   v.resize(rows);
   for (hsize_t i = 0; i < rows; ++i)
     for (int k = 0; k < N; ++k) v[i].data()[k] = f[i * N + k];
-}
-
-void scalar_attr(hid_t obj, const char* name, double value) {
-  hid_t space = H5Screate(H5S_SCALAR);
-  hid_t a = H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(a, H5T_NATIVE_DOUBLE, &value);
-  H5Aclose(a);
-  H5Sclose(space);
 }
 
 double read_attr(hid_t obj, const char* name) {
@@ -111,19 +95,19 @@ void write_checkpoint(const std::string& path, const World<D>& w, const StateMap
   hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (f < 0) throw std::runtime_error("cannot create checkpoint " + tmp);
   try {
-    scalar_attr(f, "dimension", D);
-    scalar_attr(f, "t", w.t);
-    scalar_attr(f, "dt", w.dt);
-    scalar_attr(f, "step", static_cast<double>(w.step));
+    hdf5::double_attribute(f, "dimension", D);
+    hdf5::double_attribute(f, "t", w.t);
+    hdf5::double_attribute(f, "dt", w.dt);
+    hdf5::double_attribute(f, "step", static_cast<double>(w.step));
     text_attr(f, "case", case_text);
     hid_t layers = H5Gcreate2(f, "layers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     for (const auto& L : w.layers) {
       hid_t g = H5Gcreate2(layers, L.name().c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
       const hsize_t n = L.size();
-      scalar_attr(g, "halo_count", static_cast<double>(L.halo_count));
-      write_doubles(g, "x", flatten<Vec<D>, D>(L.x).data(), n, D);
-      write_doubles(g, "v", flatten<Vec<D>, D>(L.v).data(), n, D);
-      write_doubles(g, "a", flatten<Vec<D>, D>(L.a).data(), n, D);
+      hdf5::double_attribute(g, "halo_count", static_cast<double>(L.halo_count));
+      write_doubles(g, "x", hdf5::flatten<D>(L.x).data(), n, D);
+      write_doubles(g, "v", hdf5::flatten<D>(L.v).data(), n, D);
+      write_doubles(g, "a", hdf5::flatten<D>(L.a).data(), n, D);
       write_doubles(g, "m", L.m.data(), n, 1);
       write_doubles(g, "rho", L.rho.data(), n, 1);
       write_doubles(g, "drho", L.drho.data(), n, 1);
@@ -134,11 +118,10 @@ void write_checkpoint(const std::string& path, const World<D>& w, const StateMap
       for (const auto& [k, v] : L.scalars()) write_doubles(s, k, v.data(), n, 1);
       H5Gclose(s);
       hid_t vv = H5Gcreate2(g, "vectors", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-      for (const auto& [k, v] : L.vectors())
-        write_doubles(vv, k, flatten<Vec<D>, D>(v).data(), n, D);
+      for (const auto& [k, v] : L.vectors()) write_doubles(vv, k, hdf5::flatten<D>(v).data(), n, D);
       H5Gclose(vv);
       hid_t t = H5Gcreate2(g, "tensors", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-      for (const auto& [k, v] : L.tensors()) write_doubles(t, k, flatten<Mat3, 9>(v).data(), n, 9);
+      for (const auto& [k, v] : L.tensors()) write_doubles(t, k, hdf5::flatten<9>(v).data(), n, 9);
       H5Gclose(t);
       H5Gclose(g);
     }

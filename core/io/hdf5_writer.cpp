@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/io/hdf5_helpers.hpp"
+
 namespace geosph {
 
 namespace {
@@ -26,14 +28,6 @@ void string_attribute(hid_t obj, const char* name, const std::string& value) {
   H5Tclose(type);
 }
 
-void double_attribute(hid_t obj, const char* name, double value) {
-  hid_t space = H5Screate(H5S_SCALAR);
-  hid_t attr = H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
-  H5Aclose(attr);
-  H5Sclose(space);
-}
-
 void dataset(hid_t group, const std::string& name, hid_t type, const void* data, hsize_t rows,
              hsize_t cols, const std::string& units) {
   hsize_t dims[2] = {rows, cols};
@@ -46,14 +40,6 @@ void dataset(hid_t group, const std::string& name, hid_t type, const void* data,
   H5Sclose(space);
 }
 
-template <int D, class V>
-std::vector<double> flatten(const std::vector<V>& v) {
-  std::vector<double> out;
-  out.reserve(v.size() * D);
-  for (const auto& e : v)
-    for (int d = 0; d < D; ++d) out.push_back(e[d]);
-  return out;
-}
 }  // namespace
 
 Hdf5Writer::Hdf5Writer(std::string path, const std::string& case_text,
@@ -65,7 +51,7 @@ Hdf5Writer::Hdf5Writer(std::string path, const std::string& case_text,
   string_attribute(file_, "case", case_text);
   string_attribute(file_, "resolved_case", resolved_case);
   string_attribute(file_, "sign_convention", "tension positive; pressure positive in compression");
-  double_attribute(file_, "dimension", dimension);
+  hdf5::double_attribute(file_, "dimension", dimension);
   frames_ = H5Gcreate2(file_, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
 }
 
@@ -124,13 +110,13 @@ void Hdf5Writer::write_frame(const World<D>& w, int frame) {
   char name[32];
   std::snprintf(name, sizeof name, "%06d", frame);
   hid_t g = H5Gcreate2(frames_, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  double_attribute(g, "time", w.t);
-  double_attribute(g, "step", static_cast<double>(w.step));
+  hdf5::double_attribute(g, "time", w.t);
+  hdf5::double_attribute(g, "step", static_cast<double>(w.step));
   for (const auto& L : w.layers) {
     hid_t lg = H5Gcreate2(g, L.name().c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     const hsize_t n = L.size();
-    dataset(lg, "x", H5T_NATIVE_DOUBLE, flatten<D>(L.x).data(), n, D, "m");
-    dataset(lg, "v", H5T_NATIVE_DOUBLE, flatten<D>(L.v).data(), n, D, "m/s");
+    dataset(lg, "x", H5T_NATIVE_DOUBLE, hdf5::flatten<D>(L.x).data(), n, D, "m");
+    dataset(lg, "v", H5T_NATIVE_DOUBLE, hdf5::flatten<D>(L.v).data(), n, D, "m/s");
     dataset(lg, "p", H5T_NATIVE_DOUBLE, L.p.data(), n, 1, "Pa");
     dataset(lg, "rho", H5T_NATIVE_DOUBLE, L.rho.data(), n, 1, "kg/m^3");
     dataset(lg, "m", H5T_NATIVE_DOUBLE, L.m.data(), n, 1, "kg");
@@ -138,7 +124,7 @@ void Hdf5Writer::write_frame(const World<D>& w, int frame) {
     for (const auto& [key, f] : L.scalars())
       dataset(lg, key, H5T_NATIVE_DOUBLE, f.data(), n, 1, field_units(key));
     for (const auto& [key, f] : L.vectors())
-      dataset(lg, key, H5T_NATIVE_DOUBLE, flatten<D>(f).data(), n, D, field_units(key));
+      dataset(lg, key, H5T_NATIVE_DOUBLE, hdf5::flatten<D>(f).data(), n, D, field_units(key));
     // Tensors as N x 9, row-major (xx, xy, xz, yx, ...); stress in Pa, tension positive.
     for (const auto& [key, f] : L.tensors()) {
       std::vector<double> flat;
