@@ -42,6 +42,11 @@ class ParticleSet {
   bool has_scalar(const std::string& key) const { return scalars_.count(key) > 0; }
   bool has_vector(const std::string& key) const { return vectors_.count(key) > 0; }
   bool has_tensor(const std::string& key) const { return tensors_.count(key) > 0; }
+  // An optional field: null when the layer does not carry it (one lookup, outside pair loops).
+  std::vector<Vec<D>>* find_vector(const std::string& key) {
+    const auto it = vectors_.find(key);
+    return it == vectors_.end() ? nullptr : &it->second;
+  }
 
   void add_scalar(const std::string& key, double init = 0.0) {
     scalars_.try_emplace(key, size(), init);

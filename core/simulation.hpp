@@ -72,7 +72,8 @@ class Simulation {
     for (std::size_t l = 0; l < world.layers.size(); ++l) {
       if (!world.integrated[l]) continue;
       auto& L = world.layers[l];
-      Vec<D>* xsph = L.has_vector(kXsphVelocity) ? L.vector(kXsphVelocity).data() : nullptr;
+      auto* xsph_field = L.find_vector(kXsphVelocity);
+      Vec<D>* xsph = xsph_field ? xsph_field->data() : nullptr;
       const long n = static_cast<long>(L.size());
 #pragma omp parallel for schedule(static)
       for (long i = 0; i < n; ++i) {
@@ -101,7 +102,8 @@ class Simulation {
       auto& L = world.layers[l];
       auto& v_prev = L.vector("velocity_previous");
       auto& rho_prev = L.scalar("density_previous");
-      const Vec<D>* xsph = L.has_vector(kXsphVelocity) ? L.vector(kXsphVelocity).data() : nullptr;
+      const auto* xsph_field = L.find_vector(kXsphVelocity);
+      const Vec<D>* xsph = xsph_field ? xsph_field->data() : nullptr;
       const double half_dt2 = 0.5 * dt * dt;
       const double step_v = euler ? dt : 2.0 * dt;
       const long n = static_cast<long>(L.owned());

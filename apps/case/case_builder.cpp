@@ -346,6 +346,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   if (root.has("water")) {
     const std::size_t layer = world.add_layer("water", true);
     water = make_water_phase<D>(water_cfg, layer, reg.eos);
+    water->declare_fields(world.layers[layer]);
     rho0 = water->eos().reference_density();
     read_blocks(water_cfg, fluid);
     initial_pressure = water_cfg.choice("initial_pressure", "hydrostatic", {"hydrostatic", "none"});

@@ -40,6 +40,15 @@ void dataset(hid_t group, const std::string& name, hid_t type, const void* data,
   H5Sclose(space);
 }
 
+// Units of the named fields geosph declares; a law's or a plugin's own fields stay "-".
+std::string field_units(const std::string& key) {
+  if (key.rfind("stress", 0) == 0) return "Pa";
+  if (key == "displacement") return "m";
+  if (key == "xsph_velocity" || key == "velocity_previous") return "m/s";
+  if (key == "density_previous") return "kg/m^3";
+  return "-";
+}
+
 }  // namespace
 
 Hdf5Writer::Hdf5Writer(std::string path, const std::string& case_text,
@@ -94,15 +103,6 @@ void Hdf5Writer::close() {
   std::error_code ec;
   std::filesystem::rename(part_name(path_), path_, ec);
   if (ec) throw std::runtime_error("cannot move " + part_name(path_) + " to " + path_);
-}
-
-// Units of the named fields geosph declares; a law's or a plugin's own fields stay "-".
-static std::string field_units(const std::string& key) {
-  if (key.rfind("stress", 0) == 0) return "Pa";
-  if (key == "displacement") return "m";
-  if (key == "xsph_velocity" || key == "velocity_previous") return "m/s";
-  if (key == "density_previous") return "kg/m^3";
-  return "-";
 }
 
 template <int D>

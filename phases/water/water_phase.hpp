@@ -42,9 +42,11 @@ class WaterPhase final : public Component<D>, public FluidLayer {
   void add_dummy_wall(std::size_t layer) override { dummy_walls_.push_back(layer); }
   void add_repulsive_wall(const RepulsiveWall& w) override { repulsive_.push_back(w); }
 
+  // The water layer carries the XSPH velocity correction (the drift adds it).
+  void declare_fields(ParticleSet<D>& L) const { L.add_vector(kXsphVelocity); }
+
   void prepare(World<D>& w) override {
     auto& L = w.layers[layer_];
-    if (!L.has_vector(kXsphVelocity)) L.add_vector(kXsphVelocity);  // zero until the rates fill it
     c_max_ = eos_->update_pressure(L.rho, L.p, L.size());
     check_density(w, L);
   }
