@@ -29,7 +29,9 @@ class DummyWall final : public Component<D> {
       auto& vol = W.scalar("volume");
       for (std::size_t i = 0; i < W.size(); ++i) vol[i] = W.m[i] / W.rho[i];
     }
-    Extrapolate ex{W, W.vector("normal"), W.scalar("volume"), w.gravity, eos_};
+    // Pore water carries n rho_w: the head over the gap needs the intrinsic rho_w.
+    const double* porosity = F.has_scalar(kPorosity) ? F.scalar(kPorosity).data() : nullptr;
+    Extrapolate ex{W, W.vector("normal"), W.scalar("volume"), porosity, w.gravity, eos_};
     std::vector<Source<D>> src{{fluid_, &F, 0}};
     run_interaction<D>(w.neighbours, wall_, W, src, w.kernel, ex);
   }
@@ -43,17 +45,20 @@ class DummyWall final : public Component<D> {
     ParticleSet<D>& wall;
     const std::vector<Vec<D>>& normal;
     const std::vector<double>& volume;
+    const double* porosity;  // null: free water
     Vec<D> gravity;
     const FluidLayer& eos;
 
     Acc initialize(std::size_t) const { return {}; }
-    void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j, const Pair<D>& pr) const {
+    void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
+                  const Pair<D>& pr) const {
       // A wall layer facing one side ignores the fluid behind it (thin walls, sheet piles).
       if (normal[i].dot(pr.xij) > 0.0) return;
       const auto& f = *s.set;
       acc.w += pr.w;
       acc.pw += f.p[j] * pr.w;
-      acc.rho_x += f.rho[j] * pr.w * pr.xij;  // x_wall - x_fluid
+      const double rho_j = porosity ? f.rho[j] / porosity[j] : f.rho[j];
+      acc.rho_x += rho_j * pr.w * pr.xij;  // x_wall - x_fluid
     }
     void update(std::size_t i, const Acc& acc) const {
       double p = 0.0;

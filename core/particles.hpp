@@ -14,6 +14,9 @@ namespace geosph {
 
 // The XSPH velocity correction: the drift is x += dt (v + this) where a layer carries it.
 inline const std::string kXsphVelocity = "xsph_velocity";
+// Volume fraction of pores (1 in free fluid): a fluid layer in a porous medium carries its partial
+// density rho = n rho_intrinsic where it carries this field.
+inline const std::string kPorosity = "porosity";
 
 template <int D>
 class ParticleSet {

@@ -26,6 +26,7 @@ add_dependencies(test_restart geosph)
 geosph_test(test_linear_elastic unit)
 geosph_test(test_drucker_prager unit)
 geosph_test(test_soil_cases verification)
+geosph_test(test_seepage_cases verification)
 
 # Plugins: a law that is not built in (von Mises) as a library loaded from a case, and a library
 # without the entry point. They link nothing of geosph: the test executable exports its symbols.

@@ -9,6 +9,7 @@
 #include "boundaries/crossing_monitor.hpp"
 #include "boundaries/wall_geometry.hpp"
 #include "core/lattice.hpp"
+#include "phases/couplings/seepage_config.hpp"
 #include "phases/soil/soil_config.hpp"
 #include "phases/water/water_config.hpp"
 
@@ -271,8 +272,15 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   cs->options.hdf5 = oc.boolean("hdf5", true);
   oc.done();
 
-  // Blocks of particles on a lattice of spacing dx, shared by every layer: none may overlap.
-  std::vector<std::pair<Vec<D>, Vec<D>>> placed;
+  // Pore water and the soil skeleton overlap (a seepage coupling); otherwise the layers' blocks
+  // share one lattice of spacing dx and none may overlap.
+  const Config couplings = root.child_or_empty("couplings");
+  const bool seepage = couplings.has("seepage");
+  struct Placed {
+    Vec<D> lo, hi;
+    const Config* layer;
+  };
+  std::vector<Placed> placed;
   double planned = 0.0;
   struct Lattice {
     std::vector<Vec<D>> x, v;
@@ -292,15 +300,16 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
                           std::to_string(static_cast<long>(max_particles)) +
                           " particles at dx = " + std::to_string(dx) + " (raise particles.max)");
       for (std::size_t k = 0; k < placed.size(); ++k) {
+        if (seepage && placed[k].layer != &layer_cfg) continue;
         bool overlap = true;
         for (int d = 0; d < D; ++d)
-          overlap = overlap && lo[d] < placed[k].second[d] - 1e-9 * dx &&
-                    placed[k].first[d] < hi[d] - 1e-9 * dx;
+          overlap =
+              overlap && lo[d] < placed[k].hi[d] - 1e-9 * dx && placed[k].lo[d] < hi[d] - 1e-9 * dx;
         if (overlap)
           b.fail("min",
                  "this block overlaps an earlier block: particles would sit on top of each other");
       }
-      placed.emplace_back(lo, hi);
+      placed.push_back({lo, hi, &layer_cfg});
       for (int d = 0; d < D; ++d)
         if (!(hi[d] - lo[d] >= dx))
           b.fail("max", "must be at least one spacing above min on every axis");
@@ -373,6 +382,8 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     std::vector<std::pair<Vec<2>, Vec<2>>> segments;
   };
   std::vector<Thin> thin_walls;
+  std::vector<std::size_t> soil_and_water_walls;  // the soil twins of walls that hold both
+  std::vector<std::size_t> water_walls;           // the layers of walls that hold water
   for (const auto& wc : root.list("walls")) {
     const std::string name = wc.string("name");
     check_name<D>(wc, "name", name);
@@ -381,24 +392,50 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     if (!reg.walls.contains(model)) wc.fail("model", reg.walls.unknown_message(model));
     const int layers = wc.integer("layers", 3, Range::closed(1, 20));
     const Geometry<D> geo = wall_geometry<D>(wc, dx, layers, max_particles);
-    const std::size_t l = world.add_layer(name, false);
-    auto& L = world.layers[l];
-    L.add_vector("normal");
-    for (const auto& p : geo.points) {
-      const double rho_wall = (!water && soil) ? soil_setup.density : rho0;
-      L.push_back(p.x, Vec<D>::Zero(), rho_wall * std::pow(dx, D), rho_wall);
-      L.vector("normal").back() = p.normal;
-      all_wall_points.push_back(p.x);
+    const std::string holds =
+        wc.choice("holds", water ? "water" : "soil", {"water", "soil", "soil_and_water"});
+    if (holds != "soil" && !water) wc.fail("holds", "the case has no water layer");
+    if (holds != "water" && !soil) wc.fail("holds", "the case has no soil layer");
+    // A wall that holds both is two layers on the same points: the water's (pressure, the
+    // water's density) and the soil's, '<name>_soil' (stress, the soil's density).
+    const bool both = holds == "soil_and_water";
+    for (const bool for_soil : {false, true}) {
+      if (for_soil ? holds == "water" : holds == "soil") continue;
+      const std::string layer_name = both && for_soil ? name + "_soil" : name;
+      if (both && for_soil && !names.insert(layer_name).second)
+        wc.fail("name", "two layers named '" + layer_name + "'");
+      const std::size_t l = world.add_layer(layer_name, false);
+      auto& L = world.layers[l];
+      L.add_vector("normal");
+      const double rho_wall = for_soil ? soil_setup.density : rho0;
+      for (const auto& p : geo.points) {
+        L.push_back(p.x, Vec<D>::Zero(), rho_wall * std::pow(dx, D), rho_wall);
+        L.vector("normal").back() = p.normal;
+        if (!(both && for_soil)) all_wall_points.push_back(p.x);
+      }
+      WallContext<D> ctx{sim, l, for_soil ? nullptr : water.get(), for_soil ? soil.get() : nullptr,
+                         dx};
+      reg.walls.create(model, wc, ctx);
+      if (both && for_soil) soil_and_water_walls.push_back(l);
+      if (!for_soil && model == "dummy") water_walls.push_back(l);
     }
-    const std::string holds = wc.choice("holds", water ? "water" : "soil", {"water", "soil"});
-    if (holds == "water" && !water) wc.fail("holds", "the case has no water layer");
-    if (holds == "soil" && !soil) wc.fail("holds", "the case has no soil layer");
-    WallContext<D> ctx{sim, l, holds == "water" ? water.get() : nullptr,
-                       holds == "soil" ? soil.get() : nullptr, dx};
-    reg.walls.create(model, wc, ctx);
     wc.done();
     if (!geo.segments.empty()) thin_walls.push_back({name, geo.segments});
   }
+
+  std::unique_ptr<SeepageCoupling<D>> coupling;
+  if (seepage) {
+    const Config sc = couplings.child("seepage");
+    if (!water || !soil) sc.fail_here("a seepage coupling needs a water and a soil layer");
+    if (soil_setup.grain_density <= 0.0)
+      sc.fail_here("a seepage coupling needs soil.porosity and soil.grain_density");
+    coupling = make_seepage_coupling<D>(sc, soil->layer(), water->layer(), soil_and_water_walls,
+                                        water_walls, soil_setup.grain_density, rho0);
+    water->make_porous(world.layers[water->layer()]);
+    coupling->declare_fields(world.layers[soil->layer()]);
+    sc.done();
+  }
+  couplings.done();
 
   if (water) {
     const auto drop = carved<D>(fluid.x, all_wall_points, dx);
@@ -412,10 +449,12 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       if (initial_pressure == "hydrostatic")
         rho = water->eos().density(rho0 * g_abs * (fluid.top[i] - fluid.x[i][D - 1]));
       L.push_back(fluid.x[i], fluid.v[i], mass * rho / rho0, rho);
+      if (coupling) L.scalar(kPorosity).back() = 1.0;  // the coupling sets it before any use
     }
     if (L.size() == 0) water_cfg.fail("blocks", "no water particle is left outside the walls");
     fluid = Lattice{};  // the layer holds the particles now
     const std::size_t wl = water->layer();
+    if (coupling) sim.components.push_back(std::move(coupling));  // the porosity comes first
     sim.components.push_back(std::move(water));
     if constexpr (D == 2) {
       for (const auto& t : thin_walls) {
@@ -437,8 +476,13 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       L.push_back(grains.x[i], grains.v[i], soil_setup.density * std::pow(dx, D),
                   soil_setup.density);
       if (soil_setup.k0_initial) {
-        // Geostatic: sigma_v = -rho g (H - z), sigma_h = K0 sigma_v (plane strain: zz too).
-        const double sv = -soil_setup.density * g_abs * (grains.top[i] - grains.x[i][D - 1]);
+        // Geostatic: sigma_v = -rho g (H - z), sigma_h = K0 sigma_v (plane strain: zz too); the
+        // effective stress below a water table is lighter by the buoyancy (1 - n) rho_w g.
+        const double z = grains.x[i][D - 1], top = grains.top[i];
+        double sv = -soil_setup.density * g_abs * (top - z);
+        if (soil_setup.grain_density > 0.0)
+          sv += soil_setup.density / soil_setup.grain_density * rho0 * g_abs *
+                std::max(0.0, std::min(top, soil_setup.water_table) - z);
         Mat3 s = Mat3::Identity() * soil_setup.k0 * sv;
         s(D - 1, D - 1) = sv;
         L.tensor("stress").back() = s;

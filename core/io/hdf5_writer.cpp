@@ -42,7 +42,7 @@ void dataset(hid_t group, const std::string& name, hid_t type, const void* data,
 
 // Units of the named fields geosph declares; a law's or a plugin's own fields stay "-".
 std::string field_units(const std::string& key) {
-  if (key.rfind("stress", 0) == 0) return "Pa";
+  if (key.rfind("stress", 0) == 0 || key == "pore_pressure") return "Pa";
   if (key == "displacement") return "m";
   if (key == "xsph_velocity" || key == "velocity_previous") return "m/s";
   if (key == "density_previous") return "kg/m^3";

@@ -9,16 +9,27 @@
 namespace geosph {
 
 struct SoilSetup {
-  double density = 2000.0;
+  double density = 2000.0;     // the particles' density: dry bulk = (1 - n) rho_s
+  double grain_density = 0.0;  // rho_s, where the case gives a porosity (else 0)
   bool k0_initial = false;
   double k0 = 0.5;
+  double water_table = -1e300;  // m; below it the initial effective stress takes buoyancy
 };
 
 template <int D>
-std::unique_ptr<SoilPhase<D>> make_soil_phase(const Config& c, std::size_t layer, const SoilModelRegistry& laws,
-                                              SoilSetup& setup) {
+std::unique_ptr<SoilPhase<D>> make_soil_phase(const Config& c, std::size_t layer,
+                                              const SoilModelRegistry& laws, SoilSetup& setup) {
   SoilParameters p;
-  p.density = c.number("density", Range::positive());
+  if (c.has("porosity")) {
+    // A skeleton in pore water: the particles carry the partial density (1 - n) rho_s.
+    if (c.has("density"))
+      c.fail("density", "give either density (dry bulk) or porosity with grain_density, not both");
+    const double n = c.number("porosity", Range::open(0.0, 1.0));
+    setup.grain_density = c.number("grain_density", Range::positive());
+    p.density = (1.0 - n) * setup.grain_density;
+  } else {
+    p.density = c.number("density", Range::positive());
+  }
   setup.density = p.density;
   const Config lc = c.child("law");
   const std::string model = lc.string("model");
@@ -49,6 +60,11 @@ std::unique_ptr<SoilPhase<D>> make_soil_phase(const Config& c, std::size_t layer
   setup.k0_initial = kind == "k0";
   // Elastic K0 = nu / (1 - nu) unless given.
   setup.k0 = init.number("k0", nu / (1.0 - nu), Range::closed(0.0, 10.0));
+  if (init.has("water_table")) {
+    if (setup.grain_density <= 0.0)
+      init.fail("water_table", "needs a soil with porosity and grain_density (a saturated case)");
+    setup.water_table = init.number("water_table");
+  }
   init.done();
   return std::make_unique<SoilPhase<D>>(layer, std::move(law), p);
 }

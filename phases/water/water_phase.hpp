@@ -1,5 +1,9 @@
 // Weakly compressible water (seed paper): continuity, momentum with pressure, Monaghan artificial
 // viscosity and gravity, XSPH, optional delta-SPH density diffusion with a hydrostatic correction.
+// Pore water (a seepage coupling with a soil layer): particles carry the partial density
+// n rho_w, the equation of state takes the intrinsic rho_w = rho / n with the porosity n that the
+// coupling interpolates from the soil, and the pressure gradient takes the difference form
+// -(1/rho_w,i) sum_j V_j (p_j - p_i) grad W (REFERENCES 4), which keeps a submerged mudline still.
 #pragma once
 
 #include <algorithm>
@@ -45,10 +49,26 @@ class WaterPhase final : public Component<D>, public FluidLayer {
   // The water layer carries the XSPH velocity correction (the drift adds it).
   void declare_fields(ParticleSet<D>& L) const { L.add_vector(kXsphVelocity); }
 
+  // Pore water: the layer carries the porosity (1 in free water), set by a coupling each step.
+  void make_porous(ParticleSet<D>& L) {
+    porous_ = true;
+    L.add_scalar(kPorosity, 1.0);
+  }
+  bool porous() const { return porous_; }
+
   void prepare(World<D>& w) override {
     auto& L = w.layers[layer_];
-    c_max_ = eos_->update_pressure(L.rho, L.p, L.size());
-    check_density(w, L);
+    const std::vector<double>* rho = &L.rho;
+    if (porous_) {
+      const auto& n = L.scalar(kPorosity);
+      intrinsic_.resize(L.size());
+      const long count = static_cast<long>(L.size());
+#pragma omp parallel for schedule(static)
+      for (long i = 0; i < count; ++i) intrinsic_[i] = L.rho[i] / n[i];
+      rho = &intrinsic_;
+    }
+    c_max_ = eos_->update_pressure(*rho, L.p, L.size());
+    check_density(w, L, *rho);
   }
 
   void interact(World<D>& w) override;
@@ -69,16 +89,17 @@ class WaterPhase final : public Component<D>, public FluidLayer {
  private:
   // Weakly compressible water stays within a few per cent of rho0; far outside, the run has
   // blown up and the message says where.
-  void check_density(const World<D>& w, const ParticleSet<D>& L) const {
+  void check_density(const World<D>& w, const ParticleSet<D>& L,
+                     const std::vector<double>& rho) const {
     const double rho0 = eos_->reference_density();
     const std::size_t i = first_index_where(L.owned(), [&](std::size_t k) {
-      const double ratio = L.rho[k] / rho0;
+      const double ratio = rho[k] / rho0;
       return !(ratio > 0.5 && ratio < 1.5);
     });
     if (i < L.owned()) {
       std::ostringstream os;
       os << "step " << w.step << ", t = " << w.t << " s: layer '" << L.name() << "' particle id "
-         << L.id[i] << " at (" << L.x[i].transpose() << "): density " << L.rho[i]
+         << L.id[i] << " at (" << L.x[i].transpose() << "): density " << rho[i]
          << " kg/m^3 is outside [0.5, 1.5] x rho0"
          << " (|v| = " << L.v[i].norm() << " m/s; raise the sound speed or lower time.cfl)";
       throw SimulationError(os.str());
@@ -91,6 +112,8 @@ class WaterPhase final : public Component<D>, public FluidLayer {
   std::vector<std::size_t> dummy_walls_;
   std::vector<RepulsiveWall> repulsive_;
   double c_max_ = 0.0;
+  bool porous_ = false;
+  std::vector<double> intrinsic_;  // rho / n of pore water, step scratch
 };
 
 // The per-pair physics of the water rates, run by the generic gather loop.
@@ -105,6 +128,7 @@ struct WaterRates {
   std::vector<Vec<D>>& xsph;  // the layer's XSPH velocity correction
   const WaterParameters& prm;
   const std::vector<RepulsiveWall>& repulsive;  // indexed by Source::tag - 2
+  const double* porosity;                       // pore water: the layer's porosity; else null
   Vec<D> gravity;
   double h, c0, rho0;
 
@@ -124,6 +148,10 @@ struct WaterRates {
       return;
     }
     const bool fluid = s.tag == static_cast<int>(WaterSource::water);
+    if (porosity) {
+      pore_pair(acc, i, o, j, fluid, pr);
+      return;
+    }
     const double rho_i = self.rho[i], rho_j = o.rho[j];
     const Vec<D> vij = self.v[i] - o.v[j];
     const double mj = o.m[j];
@@ -143,6 +171,34 @@ struct WaterRates {
         const double hydro = -rho0 * gravity.dot(pr.xij) / (c0 * c0);
         const double psi = 2.0 * (rho_j - rho_i - hydro) / (pr.r * pr.r);
         acc.drho += prm.density_diffusion * h * c0 * psi * (-pr.xij.dot(pr.grad_w)) * mj / rho_j;
+      }
+    }
+  }
+
+  // Partial densities: V_j = m_j / rho_j is the mixture volume of particle j, rho / n the
+  // intrinsic water density (walls carry it already, n = 1 there).
+  void pore_pair(Acc& acc, std::size_t i, const ParticleSet<D>& o, std::uint32_t j, bool fluid,
+                 const Pair<D>& pr) const {
+    const double n_i = porosity[i], n_j = fluid ? porosity[j] : 1.0;
+    const double rho_i = self.rho[i], rho_j = o.rho[j];
+    const double vol_j = o.m[j] / rho_j;
+    const double rho_wi = rho_i / n_i, rho_wj = rho_j / n_j;
+    const Vec<D> vij = self.v[i] - o.v[j];
+    double coeff = (o.p[j] + self.p[i]) / rho_wi;
+    const double vx = vij.dot(pr.xij);
+    if (vx < 0.0 && (fluid || prm.wall_no_slip)) {
+      const double mu = h * vx / (pr.r * pr.r + 0.01 * h * h);
+      coeff += -prm.alpha * c0 * mu + prm.beta * mu * mu;
+    }
+    acc.a -= vol_j * coeff * pr.grad_w;
+    acc.drho += rho_i * vol_j * vij.dot(pr.grad_w);
+    if (fluid) {
+      acc.shift -= prm.xsph * vol_j * pr.w * vij;
+      if (prm.density_diffusion > 0.0) {
+        // On the intrinsic density, so that the step in n at a mudline is not diffused.
+        const double hydro = -rho0 * gravity.dot(pr.xij) / (c0 * c0);
+        const double psi = 2.0 * (rho_wj - rho_wi - hydro) / (pr.r * pr.r);
+        acc.drho += n_i * prm.density_diffusion * h * c0 * psi * (-pr.xij.dot(pr.grad_w)) * vol_j;
       }
     }
   }
@@ -167,6 +223,7 @@ void WaterPhase<D>::interact(World<D>& w) {
                       L.vector(kXsphVelocity),
                       params_,
                       repulsive_,
+                      porous_ ? L.scalar(kPorosity).data() : nullptr,
                       w.gravity,
                       kernel_h(w.kernel),
                       eos_->reference_sound_speed(),

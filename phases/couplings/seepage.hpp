@@ -1,0 +1,212 @@
+// Saturated soil-water coupling (Bui & Nguyen 2017; REFERENCES 4): the pore water moves through
+// the soil skeleton. It gives each water particle the porosity interpolated from the soil
+// (n = 1 - sum_soil V_j (1 - n_j) W_ij, so it fades to 1 where there is no soil), gives each soil
+// particle the Shepard-interpolated pore pressure and the buoyancy -grad p_w / rho_s in difference
+// form, and couples the two velocities by the Darcy drag R = n^2 gamma_w (v_w - v_s) / k per unit
+// mixture volume (+R on the soil, -R on the water), a kernel sum over partner particles.
+// The drag is stiff (explicit steps need (beta_w + beta_s) dt < 2), so it is applied implicitly
+// over the integrator's coming velocity step toward the partner's current velocity: stable at
+// any dt, and exact in the steady state (the Darcy flux); momentum is conserved to O(dt^2).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "core/pair_loop.hpp"
+#include "core/world.hpp"
+
+namespace geosph {
+
+struct SeepageParameters {
+  double grain_density = 2650.0;         // rho_s, kg/m^3
+  double water_density = 1000.0;         // rho_w, kg/m^3
+  double hydraulic_conductivity = 1e-4;  // k, m/s
+};
+
+// The soil's pore-pressure field: Shepard-interpolated from the water at each soil particle.
+inline const std::string kPorePressure = "pore_pressure";
+
+template <int D>
+class SeepageCoupling final : public Component<D> {
+ public:
+  // soil_walls: wall layers that hold the soil and are impermeable (they continue the soil's
+  // porosity into themselves, so that the porosity does not rise at a base); water_walls: the
+  // dummy walls of the water, whose pressures complete the pore pressure at soil beside a wall.
+  SeepageCoupling(std::size_t soil, std::size_t water, std::vector<std::size_t> soil_walls,
+                  std::vector<std::size_t> water_walls, SeepageParameters p)
+      : soil_(soil),
+        water_(water),
+        walls_(std::move(soil_walls)),
+        water_walls_(std::move(water_walls)),
+        p_(p) {}
+
+  std::string name() const override { return "seepage"; }
+
+  void declare_fields(ParticleSet<D>& soil) const { soil.add_scalar(kPorePressure); }
+
+  // The porosity of the water particles, before the water's pressure is computed from it. On
+  // the first step the water, built at its intrinsic density, takes its partial density n rho_w.
+  void prepare(World<D>& w) override {
+    auto& Wt = w.layers[water_];
+    std::vector<Source<D>> src{{soil_, &w.layers[soil_], 0}};
+    for (std::size_t k : walls_) src.push_back({k, &w.layers[k], 1});
+    Porosity in{Wt.scalar(kPorosity), p_.grain_density};
+    run_interaction<D>(w.neighbours, water_, Wt, src, w.kernel, in);
+    if (!partial_) {
+      const auto& n = Wt.scalar(kPorosity);
+      for (std::size_t i = 0; i < Wt.size(); ++i) {
+        Wt.rho[i] *= n[i];
+        Wt.m[i] *= n[i];
+      }
+      partial_ = true;
+    }
+  }
+
+  // Buoyancy on the soil, and the drag rates and partner velocities of both layers.
+  void interact(World<D>& w) override {
+    auto& S = w.layers[soil_];
+    auto& Wt = w.layers[water_];
+    const double drag = p_.water_density * w.gravity.norm() / p_.hydraulic_conductivity;
+    soil_drag_.resize(S.owned());
+    water_drag_.resize(Wt.owned());
+    SoilSide ss{S, S.scalar(kPorePressure), soil_drag_, p_.grain_density, drag};
+    std::vector<Source<D>> src{{water_, &Wt, 0}};
+    for (std::size_t k : water_walls_) src.push_back({k, &w.layers[k], 1});
+    run_interaction<D>(w.neighbours, soil_, S, src, w.kernel, ss);
+    WaterSide ws{Wt, water_drag_, p_.grain_density, drag};
+    run_interaction<D>(w.neighbours, water_, Wt, {{soil_, &S, 0}}, w.kernel, ws);
+  }
+
+  // v_new = (v_base + s a + s beta v_partner) / (1 + s beta) over the coming velocity step s
+  // (dt on Euler steps, 2 dt on Verlet ones), written back as the acceleration the step uses.
+  void before_drift(World<D>& w) override {
+    const double s = w.euler_step ? w.dt : 2.0 * w.dt;
+    relax(w.layers[soil_], soil_drag_, w.euler_step, s);
+    relax(w.layers[water_], water_drag_, w.euler_step, s);
+  }
+
+  // Whether the water already carries its partial density (a restart continues from it).
+  void save_state(StateMap& m) const override { m["seepage.partial"] = {partial_ ? 1.0 : 0.0}; }
+  void load_state(const StateMap& m) override {
+    const auto it = m.find("seepage.partial");
+    partial_ = it != m.end() && !it->second.empty() && it->second[0] > 0.5;
+  }
+
+ private:
+  struct Drag {
+    double beta = 0.0;                // drag rate, 1/s
+    Vec<D> partner = Vec<D>::Zero();  // partner velocity the drag pulls toward
+  };
+
+  static void relax(ParticleSet<D>& L, const std::vector<Drag>& drag, bool euler, double s) {
+    const auto& v_prev = L.vector("velocity_previous");
+    const long n = static_cast<long>(drag.size());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) {
+      const Drag& d = drag[i];
+      if (d.beta == 0.0) continue;
+      const Vec<D> base = euler ? L.v[i] : v_prev[i];
+      const Vec<D> v_new = (base + s * L.a[i] + s * d.beta * d.partner) / (1.0 + s * d.beta);
+      L.a[i] = (v_new - base) / s;
+    }
+  }
+
+  // n_i = 1 - solid fraction; walls count as soil of the porosity of the soil around them.
+  struct Porosity {
+    struct Acc {
+      double solid = 0.0, soil_cover = 0.0, wall_cover = 0.0;
+    };
+    std::vector<double>& porosity;
+    double grain_density;
+    Acc initialize(std::size_t) const { return {}; }
+    void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
+                  const Pair<D>& pr) const {
+      const auto& o = *s.set;
+      const double vw = o.m[j] / o.rho[j] * pr.w;
+      if (s.tag == 1) {
+        acc.wall_cover += vw;
+        return;
+      }
+      acc.soil_cover += vw;
+      acc.solid += vw * o.rho[j] / grain_density;  // V_j (1 - n_j) W, 1 - n_j = rho_j / rho_s
+    }
+    void update(std::size_t i, const Acc& acc) const {
+      double solid = acc.solid;
+      if (acc.soil_cover > 0.0) solid += acc.wall_cover * acc.solid / acc.soil_cover;
+      porosity[i] = std::clamp(1.0 - solid, 0.01, 1.0);
+    }
+  };
+
+  // Soil i from water j: pore pressure (Shepard), buoyancy -(1/rho_s) sum V_j (p_j - p_i) grad W,
+  // drag rate n_i^2 gamma_w / k sum V_j W / rho_bar_i toward sum V_j v_j W / sum V_j W.
+  struct SoilSide {
+    struct Acc {
+      double cover = 0.0, pw = 0.0, drag_cover = 0.0;
+      Vec<D> p_grad = Vec<D>::Zero(), grad = Vec<D>::Zero(), vw = Vec<D>::Zero();
+    };
+    ParticleSet<D>& soil;
+    std::vector<double>& pore_pressure;
+    std::vector<Drag>& drag;
+    double grain_density, gamma_over_k;
+    Acc initialize(std::size_t) const { return {}; }
+    void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
+                  const Pair<D>& pr) const {
+      const auto& o = *s.set;
+      const double vol = o.m[j] / o.rho[j];
+      acc.cover += vol * pr.w;
+      acc.pw += vol * o.p[j] * pr.w;
+      acc.p_grad += vol * o.p[j] * pr.grad_w;
+      acc.grad += vol * pr.grad_w;
+      if (s.tag == 1) return;  // a wall's pressure, not a partner of the drag
+      acc.drag_cover += vol * pr.w;
+      acc.vw += vol * pr.w * o.v[j];
+    }
+    void update(std::size_t i, const Acc& acc) const {
+      if (!(acc.cover > 0.0)) {
+        pore_pressure[i] = 0.0;
+        drag[i] = {};
+        return;
+      }
+      const double p = acc.pw / acc.cover;
+      pore_pressure[i] = p;
+      soil.a[i] -= (acc.p_grad - p * acc.grad) / grain_density;
+      const double n = 1.0 - soil.rho[i] / grain_density;
+      drag[i] = acc.drag_cover > 0.0 ? Drag{n * n * gamma_over_k * acc.drag_cover / soil.rho[i],
+                                            acc.vw / acc.drag_cover}
+                                     : Drag{};
+    }
+  };
+
+  // Water i from soil j: drag rate sum n_j^2 gamma_w / k V_j W / rho_bar_i toward the
+  // same-weighted soil velocity (the soil particle's porosity on both sides of a pair).
+  struct WaterSide {
+    struct Acc {
+      double c = 0.0;
+      Vec<D> cv = Vec<D>::Zero();
+    };
+    const ParticleSet<D>& water;
+    std::vector<Drag>& drag;
+    double grain_density, gamma_over_k;
+    Acc initialize(std::size_t) const { return {}; }
+    void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
+                  const Pair<D>& pr) const {
+      const auto& o = *s.set;
+      const double n = 1.0 - o.rho[j] / grain_density;
+      const double c = n * n * gamma_over_k * o.m[j] / o.rho[j] * pr.w;
+      acc.c += c;
+      acc.cv += c * o.v[j];
+    }
+    void update(std::size_t i, const Acc& acc) const {
+      drag[i] = acc.c > 0.0 ? Drag{acc.c / water.rho[i], acc.cv / acc.c} : Drag{};
+    }
+  };
+
+  std::size_t soil_, water_;
+  std::vector<std::size_t> walls_, water_walls_;
+  SeepageParameters p_;
+  bool partial_ = false;
+  std::vector<Drag> soil_drag_, water_drag_;  // interact -> before_drift scratch
+};
+
+}  // namespace geosph
