@@ -21,6 +21,32 @@ CaseOutcome run(const std::string& rel, std::vector<std::string> overrides,
   rq.quiet = true;
   return run_case(rq);
 }
+// Mean of a probe over t0 <= t (after the start-up transient; the pore water's acoustic waves
+// make single samples noisy).
+double mean_after(const CaseOutcome& r, const std::string& probe, double t0) {
+  const auto& t = r.report.series.t;
+  const auto& v = r.report.series.of(probe);
+  double s = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t0) {
+      s += v[k];
+      ++n;
+    }
+  return s / n;
+}
+struct Darcy {
+  double flux, gradient, level_difference;
+};
+// Darcy flux through the plug, the hydraulic gradient between the two pore-pressure probes
+// (head = p / gamma_w + z, 0.1 m apart) and the difference of the two free surfaces.
+Darcy darcy(const CaseOutcome& r) {
+  const double gamma_w = 1000.0 * 9.81;
+  const double h_low = mean_after(r, "p_low", 0.4) / gamma_w + 0.35;
+  const double h_high = mean_after(r, "p_high", 0.4) / gamma_w + 0.45;
+  return {-mean_after(r, "flux", 0.4), (h_high - h_low) / 0.1,
+          mean_after(r, "level_left", 0.4) - mean_after(r, "level_right", 0.4)};
+}
 double mean(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x;
@@ -56,4 +82,21 @@ TEST(SubmergedSoil, DISABLED_EffectiveStressWithinTenPercentAtFineResolution) {
   EXPECT_LT(fine.results.at("max_sigma_v_error"), 0.1);
   EXPECT_LT(fine.results.at("max_sigma_h_error"), 0.1);
   EXPECT_LT(fine.results.at("max_pore_pressure_error"), 0.02);
+}
+
+// Darcy column: inside the plug the flux is q = k i (REFERENCES 4: error < 2-5 %; held to 5 %),
+// at two conductivities, and q is linear in k dh (the ratio of the two runs' q against the
+// ratio of their k dh within 5 %). The plug stays on its screen.
+TEST(DarcyColumn, FluxIsConductivityTimesGradientAndLinearInK) {
+  const auto a = run("darcy_column/darcy_column.yaml", {"particles.dx=0.02"}, "darcy_a");
+  const auto b =
+      run("darcy_column/darcy_column.yaml",
+          {"particles.dx=0.02", "couplings.seepage.hydraulic_conductivity=0.005"}, "darcy_b");
+  const Darcy da = darcy(a), db = darcy(b);
+  EXPECT_NEAR(da.flux / (0.01 * da.gradient), 1.0, 0.05);
+  EXPECT_NEAR(db.flux / (0.005 * db.gradient), 1.0, 0.05);
+  const double expected = (0.01 * da.level_difference) / (0.005 * db.level_difference);
+  EXPECT_NEAR(da.flux / db.flux / expected, 1.0, 0.05);
+  EXPECT_GT(da.gradient, 1.0);  // the flow is driven: a gradient, not a hydrostatic column
+  EXPECT_NEAR(a.results.at("plug_top"), 0.5, 0.02);
 }

@@ -375,7 +375,9 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   }
 
   // Walls: particles from geometry, behaviour from the wall registry.
-  std::vector<Vec<D>> all_wall_points;
+  // A wall carves the blocks of the layers it holds: a screen that holds only the soil lets the
+  // water through, so the water fills it.
+  std::vector<Vec<D>> water_wall_points, soil_wall_points;
   std::set<std::string> names{"water"};
   struct Thin {
     std::string name;
@@ -411,7 +413,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       for (const auto& p : geo.points) {
         L.push_back(p.x, Vec<D>::Zero(), rho_wall * std::pow(dx, D), rho_wall);
         L.vector("normal").back() = p.normal;
-        if (!(both && for_soil)) all_wall_points.push_back(p.x);
+        (for_soil ? soil_wall_points : water_wall_points).push_back(p.x);
       }
       WallContext<D> ctx{sim, l, for_soil ? nullptr : water.get(), for_soil ? soil.get() : nullptr,
                          dx};
@@ -438,7 +440,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   couplings.done();
 
   if (water) {
-    const auto drop = carved<D>(fluid.x, all_wall_points, dx);
+    const auto drop = carved<D>(fluid.x, water_wall_points, dx);
     auto& L = world.layers[water->layer()];
     L.reserve(fluid.x.size());
     const double mass = rho0 * std::pow(dx, D);
@@ -467,7 +469,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     }
   }
   if (soil) {
-    const auto drop = carved<D>(grains.x, all_wall_points, dx);
+    const auto drop = carved<D>(grains.x, soil_wall_points, dx);
     auto& L = world.layers[soil->layer()];
     L.reserve(grains.x.size());
     const double g_abs = world.gravity.norm();

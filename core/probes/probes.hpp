@@ -244,6 +244,31 @@ class FieldMaximumProbe final : public Probe<D> {
   Vec<D> lo_, hi_;
 };
 
+// Darcy flux of a fluid layer through a box, q = mean of n v (the porosity n where the layer
+// carries it, 1 otherwise) along the vertical axis (upward positive), m/s.
+template <int D>
+class DarcyFluxProbe final : public Probe<D> {
+ public:
+  DarcyFluxProbe(std::string name, std::size_t layer, Vec<D> lo, Vec<D> hi)
+      : Probe<D>(std::move(name)), layer_(layer), lo_(lo), hi_(hi) {}
+  double sample(const World<D>& w) const override {
+    const auto& L = w.layers[layer_];
+    const double* n = L.has_scalar(kPorosity) ? L.scalar(kPorosity).data() : nullptr;
+    double q = 0.0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      if ((L.x[i].array() < lo_.array()).any() || (L.x[i].array() > hi_.array()).any()) continue;
+      q += (n ? n[i] : 1.0) * L.v[i][D - 1];
+      ++count;
+    }
+    return count ? q / static_cast<double>(count) : 0.0;
+  }
+
+ private:
+  std::size_t layer_;
+  Vec<D> lo_, hi_;
+};
+
 template <int D>
 class OutsideCountProbe final : public Probe<D> {
  public:

@@ -176,6 +176,18 @@ void register_probes(ProbeRegistry<D>& r) {
         "the whole layer"}},
       "largest value of a scalar field over a layer or a box of it");
   r.add(
+      "darcy_flux",
+      [](const Config& c, const World<D>& w) -> Ptr {
+        const auto layer = probe_layer(c, w);
+        const Vec<D> lo = c.vec<D>("min"), hi = c.vec<D>("max");
+        for (int d = 0; d < D; ++d)
+          if (!(hi[d] > lo[d])) c.fail("max", "must be above min on every axis");
+        return std::make_unique<DarcyFluxProbe<D>>(c.string("name"), layer, lo, hi);
+      },
+      {{"min", "m", NAN, -1e300, 1e300, "box corner (D numbers)"},
+       {"max", "m", NAN, -1e300, 1e300, "the box's other corner (D numbers)"}},
+      "Darcy flux q = mean of n v_vertical of a fluid layer over a box (upward positive), m/s");
+  r.add(
       "geostatic_error",
       [](const Config& c, const World<D>& w) -> Ptr {
         const auto layer = probe_layer(c, w);

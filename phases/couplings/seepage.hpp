@@ -75,7 +75,9 @@ class SeepageCoupling final : public Component<D> {
     for (std::size_t k : water_walls_) src.push_back({k, &w.layers[k], 1});
     run_interaction<D>(w.neighbours, soil_, S, src, w.kernel, ss);
     WaterSide ws{Wt, water_drag_, p_.grain_density, drag};
-    run_interaction<D>(w.neighbours, water_, Wt, {{soil_, &S, 0}}, w.kernel, ws);
+    std::vector<Source<D>> soil_src{{soil_, &S, 0}};
+    for (std::size_t k : walls_) soil_src.push_back({k, &w.layers[k], 1});
+    run_interaction<D>(w.neighbours, water_, Wt, soil_src, w.kernel, ws);
   }
 
   // v_new = (v_base + s a + s beta v_partner) / (1 + s beta) over the coming velocity step s
@@ -142,7 +144,7 @@ class SeepageCoupling final : public Component<D> {
   // drag rate n_i^2 gamma_w / k sum V_j W / rho_bar_i toward sum V_j v_j W / sum V_j W.
   struct SoilSide {
     struct Acc {
-      double cover = 0.0, pw = 0.0, drag_cover = 0.0;
+      double cover = 0.0, pw = 0.0, drag_cover = 0.0, wall_cover = 0.0;
       Vec<D> p_grad = Vec<D>::Zero(), grad = Vec<D>::Zero(), vw = Vec<D>::Zero();
     };
     ParticleSet<D>& soil;
@@ -158,7 +160,10 @@ class SeepageCoupling final : public Component<D> {
       acc.pw += vol * o.p[j] * pr.w;
       acc.p_grad += vol * o.p[j] * pr.grad_w;
       acc.grad += vol * pr.grad_w;
-      if (s.tag == 1) return;  // a wall's pressure, not a partner of the drag
+      if (s.tag == 1) {  // a wall's pressure; its cover continues the pore water into it
+        acc.wall_cover += vol * pr.w;
+        return;
+      }
       acc.drag_cover += vol * pr.w;
       acc.vw += vol * pr.w * o.v[j];
     }
@@ -182,7 +187,7 @@ class SeepageCoupling final : public Component<D> {
   // same-weighted soil velocity (the soil particle's porosity on both sides of a pair).
   struct WaterSide {
     struct Acc {
-      double c = 0.0;
+      double c = 0.0, soil_cover = 0.0, wall_cover = 0.0;
       Vec<D> cv = Vec<D>::Zero();
     };
     const ParticleSet<D>& water;
@@ -192,13 +197,26 @@ class SeepageCoupling final : public Component<D> {
     void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
                   const Pair<D>& pr) const {
       const auto& o = *s.set;
+      const double vw = o.m[j] / o.rho[j] * pr.w;
+      if (s.tag == 1) {
+        acc.wall_cover += vw;
+        return;
+      }
       const double n = 1.0 - o.rho[j] / grain_density;
-      const double c = n * n * gamma_over_k * o.m[j] / o.rho[j] * pr.w;
+      const double c = n * n * gamma_over_k * vw;
+      acc.soil_cover += vw;
       acc.c += c;
       acc.cv += c * o.v[j];
     }
+    // Beside an impermeable wall the soil continues into it (as for the porosity): without it
+    // the drag there is a kernel's deficit weaker and the water short-cuts along the wall.
     void update(std::size_t i, const Acc& acc) const {
-      drag[i] = acc.c > 0.0 ? Drag{acc.c / water.rho[i], acc.cv / acc.c} : Drag{};
+      if (!(acc.c > 0.0)) {
+        drag[i] = {};
+        return;
+      }
+      const double extend = 1.0 + acc.wall_cover / acc.soil_cover;
+      drag[i] = {extend * acc.c / water.rho[i], acc.cv / acc.c};
     }
   };
 
