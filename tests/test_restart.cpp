@@ -130,6 +130,37 @@ TEST(Restart, SoilRunContinuesBitForBit) {
   EXPECT_EQ(read(fs::path(a) / "probes.csv"), read(fs::path(b) / "probes.csv"));
 }
 
+// A coupled soil-water run (submerged soil, coarse) continues bit for bit: the water's partial
+// densities, the porosity and the drag of the coming step come back from the checkpoint.
+TEST(Restart, SeepageRunContinuesBitForBit) {
+  const std::string submerged =
+      std::string(GEOSPH_SOURCE_DIR) + "/cases/submerged_soil/submerged_soil.yaml";
+  const std::vector<std::string> set = {
+      "particles.dx=0.04", "time.end=0.15", "output.frame_interval=0.05",
+      "output.checkpoint_interval=0.05", "output.checkpoints_kept=10"};
+  const std::string a = (fs::path(testing::TempDir()) / "geosph_restart_seepage_a").string();
+  const std::string b = (fs::path(testing::TempDir()) / "geosph_restart_seepage_b").string();
+  fs::remove_all(a);
+  fs::remove_all(b);
+  CaseRequest rq;
+  rq.file = submerged;
+  rq.overrides = set;
+  rq.out_dir = a;
+  rq.quiet = true;
+  rq.threads = 2;
+  const auto full = run_case(rq);
+  const auto cps = checkpoints(a);
+  ASSERT_GE(cps.size(), 3u);
+  fs::copy(a, b, fs::copy_options::recursive);
+  rq.out_dir = b;
+  rq.restart = (fs::path(b) / "checkpoints" / cps.front().filename()).string();
+  const auto resumed = run_case(rq);
+  expect_same_state(load(cps.back(), submerged, {"particles.dx=0.04"}),
+                    load(checkpoints(b).back(), submerged, {"particles.dx=0.04"}));
+  EXPECT_LT(resumed.report.steps_this_run, full.report.steps_this_run);
+  EXPECT_EQ(read(fs::path(a) / "probes.csv"), read(fs::path(b) / "probes.csv"));
+}
+
 TEST(Restart, WrongCheckpointIsAClearError) {
   const std::string out = (fs::path(testing::TempDir()) / "geosph_restart_bad").string();
   fs::create_directories(out);

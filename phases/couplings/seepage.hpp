@@ -11,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/pair_loop.hpp"
@@ -88,11 +90,18 @@ class SeepageCoupling final : public Component<D> {
     relax(w.layers[water_], water_drag_, w.euler_step, s);
   }
 
-  // Whether the water already carries its partial density (a restart continues from it).
-  void save_state(StateMap& m) const override { m["seepage.partial"] = {partial_ ? 1.0 : 0.0}; }
+  // Whether the water already carries its partial density, and the drag of the coming step (a
+  // rate like the acceleration: a restart continues from it).
+  void save_state(StateMap& m) const override {
+    m["seepage.partial"] = {partial_ ? 1.0 : 0.0};
+    m["seepage.soil_drag"] = flatten(soil_drag_);
+    m["seepage.water_drag"] = flatten(water_drag_);
+  }
   void load_state(const StateMap& m) override {
     const auto it = m.find("seepage.partial");
     partial_ = it != m.end() && !it->second.empty() && it->second[0] > 0.5;
+    soil_drag_ = unflatten(m, "seepage.soil_drag");
+    water_drag_ = unflatten(m, "seepage.water_drag");
   }
 
  private:
@@ -100,6 +109,29 @@ class SeepageCoupling final : public Component<D> {
     double beta = 0.0;                // drag rate, 1/s
     Vec<D> partner = Vec<D>::Zero();  // partner velocity the drag pulls toward
   };
+
+  static std::vector<double> flatten(const std::vector<Drag>& drag) {
+    std::vector<double> out;
+    out.reserve(drag.size() * (D + 1));
+    for (const Drag& d : drag) {
+      out.push_back(d.beta);
+      for (int k = 0; k < D; ++k) out.push_back(d.partner[k]);
+    }
+    return out;
+  }
+  static std::vector<Drag> unflatten(const StateMap& m, const std::string& key) {
+    const auto it = m.find(key);
+    if (it == m.end() || it->second.size() % (D + 1) != 0)
+      throw std::runtime_error("the checkpoint has no seepage drag (" + key +
+                               "): it was written by an older geosph; start the run again");
+    std::vector<Drag> out(it->second.size() / (D + 1));
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const double* v = it->second.data() + i * (D + 1);
+      out[i].beta = v[0];
+      for (int k = 0; k < D; ++k) out[i].partner[k] = v[1 + k];
+    }
+    return out;
+  }
 
   static void relax(ParticleSet<D>& L, const std::vector<Drag>& drag, bool euler, double s) {
     const auto& v_prev = L.vector("velocity_previous");
