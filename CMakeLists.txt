@@ -58,13 +58,16 @@ endif()
 add_library(geosph_constitutive constitutive/eos/register.cpp constitutive/soil/register.cpp)
 target_link_libraries(geosph_constitutive PUBLIC geosph_core)
 
+add_library(geosph_phases phases/couplings/register.cpp)
+target_link_libraries(geosph_phases PUBLIC geosph_core)
+
 add_library(geosph_boundaries boundaries/register.cpp)
 target_link_libraries(geosph_boundaries PUBLIC geosph_core)
 
 # Case loading and running, shared by the CLI, the benchmark and the tests.
 add_library(geosph_case apps/case/case_builder.cpp apps/case/plugins.cpp apps/case/register_builtins.cpp
   apps/case/run_case.cpp apps/case/strength_reduction.cpp)
-target_link_libraries(geosph_case PUBLIC geosph_constitutive geosph_boundaries geosph_core ${CMAKE_DL_LIBS})
+target_link_libraries(geosph_case PUBLIC geosph_constitutive geosph_phases geosph_boundaries geosph_core ${CMAKE_DL_LIBS})
 
 add_executable(geosph apps/geosph/main.cpp)
 target_link_libraries(geosph PRIVATE geosph_case)

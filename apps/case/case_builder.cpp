@@ -431,8 +431,9 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     if (!water || !soil) sc.fail_here("a seepage coupling needs a water and a soil layer");
     if (soil_setup.grain_density <= 0.0)
       sc.fail_here("a seepage coupling needs soil.porosity and soil.grain_density");
-    coupling = make_seepage_coupling<D>(sc, soil->layer(), water->layer(), soil_and_water_walls,
-                                        water_walls, soil_setup.grain_density, rho0);
+    coupling =
+        make_seepage_coupling<D>(sc, soil->layer(), water->layer(), soil_and_water_walls,
+                                 water_walls, soil_setup.grain_density, rho0, reg.seepage_laws);
     water->make_porous(world.layers[water->layer()]);
     coupling->declare_fields(world.layers[soil->layer()]);
     sc.done();

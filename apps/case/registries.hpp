@@ -7,6 +7,7 @@
 #include "core/kernel_registry.hpp"
 #include "core/probes/probe.hpp"
 #include "core/results.hpp"
+#include "phases/couplings/seepage_law.hpp"
 
 namespace geosph {
 
@@ -16,6 +17,7 @@ struct Registries {
   EosRegistry eos{"equation of state"};
   SoilModelRegistry soil_models{"soil model"};
   WallRegistry<D> walls{"wall model"};
+  SeepageLawRegistry seepage_laws{"seepage model"};
   ProbeRegistry<D> probes{"probe"};
   ResultRegistry results{"result"};
 };
