@@ -26,6 +26,8 @@ struct SeepageParameters {
   double hydraulic_conductivity = 1e-4;  // k, m/s
 };
 
+inline constexpr double kStandardGravity = 9.81;  // m/s^2, in gamma_w = rho_w g
+
 // The soil's pore-pressure field: Shepard-interpolated from the water at each soil particle.
 inline const std::string kPorePressure = "pore_pressure";
 
@@ -69,7 +71,9 @@ class SeepageCoupling final : public Component<D> {
   void interact(World<D>& w) override {
     auto& S = w.layers[soil_];
     auto& Wt = w.layers[water_];
-    const double drag = p_.water_density * w.gravity.norm() / p_.hydraulic_conductivity;
+    // k is a hydraulic conductivity: gamma_w takes standard gravity whatever the case's body
+    // force (a test without gravity still drains).
+    const double drag = p_.water_density * kStandardGravity / p_.hydraulic_conductivity;
     soil_drag_.resize(S.owned());
     water_drag_.resize(Wt.owned());
     SoilSide ss{S, S.scalar(kPorePressure), soil_drag_, p_.grain_density, drag};
