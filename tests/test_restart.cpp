@@ -99,21 +99,20 @@ TEST(Restart, ContinuesBitForBitAndKeepsTheOutputs) {
   EXPECT_EQ(full.results.at("pile_crossings"), resumed.results.at("pile_crossings"));
 }
 
-// A soil run (column collapse, coarse) continues bit for bit too: stress, its Verlet partner,
-// displacement and the law's plastic strain are all in the checkpoint.
-TEST(Restart, SoilRunContinuesBitForBit) {
-  const std::string collapse =
-      std::string(GEOSPH_SOURCE_DIR) + "/cases/column_collapse/column_collapse.yaml";
-  const std::vector<std::string> set = {
-      "particles.dx=0.005", "time.end=0.3", "output.frame_interval=0.1",
-      "output.checkpoint_interval=0.1", "output.checkpoints_kept=10"};
-  const std::string a = (fs::path(testing::TempDir()) / "geosph_restart_soil_a").string();
-  const std::string b = (fs::path(testing::TempDir()) / "geosph_restart_soil_b").string();
+namespace {
+// Runs a shipped case to its end with checkpoints, restarts a copy from its first checkpoint
+// and expects the same final state (every field) and the same probes.
+void expect_restart_bit_for_bit(const std::string& rel, const std::vector<std::string>& set,
+                                const std::string& dx, const std::string& tag) {
+  const std::string file = std::string(GEOSPH_SOURCE_DIR) + "/cases/" + rel;
+  const std::string a = (fs::path(testing::TempDir()) / ("geosph_restart_" + tag + "_a")).string();
+  const std::string b = (fs::path(testing::TempDir()) / ("geosph_restart_" + tag + "_b")).string();
   fs::remove_all(a);
   fs::remove_all(b);
   CaseRequest rq;
-  rq.file = collapse;
+  rq.file = file;
   rq.overrides = set;
+  rq.overrides.push_back(dx);
   rq.out_dir = a;
   rq.quiet = true;
   rq.threads = 2;
@@ -124,41 +123,28 @@ TEST(Restart, SoilRunContinuesBitForBit) {
   rq.out_dir = b;
   rq.restart = (fs::path(b) / "checkpoints" / cps.front().filename()).string();
   const auto resumed = run_case(rq);
-  expect_same_state(load(cps.back(), collapse, {"particles.dx=0.005"}),
-                    load(checkpoints(b).back(), collapse, {"particles.dx=0.005"}));
+  expect_same_state(load(cps.back(), file, {dx}), load(checkpoints(b).back(), file, {dx}));
   EXPECT_LT(resumed.report.steps_this_run, full.report.steps_this_run);
   EXPECT_EQ(read(fs::path(a) / "probes.csv"), read(fs::path(b) / "probes.csv"));
+}
+}  // namespace
+
+// A soil run (column collapse, coarse) continues bit for bit too: stress, its Verlet partner,
+// displacement and the law's plastic strain are all in the checkpoint.
+TEST(Restart, SoilRunContinuesBitForBit) {
+  expect_restart_bit_for_bit("column_collapse/column_collapse.yaml",
+                             {"time.end=0.3", "output.frame_interval=0.1",
+                              "output.checkpoint_interval=0.1", "output.checkpoints_kept=10"},
+                             "particles.dx=0.005", "soil");
 }
 
 // A coupled soil-water run (submerged soil, coarse) continues bit for bit: the water's partial
 // densities, the porosity and the drag of the coming step come back from the checkpoint.
 TEST(Restart, SeepageRunContinuesBitForBit) {
-  const std::string submerged =
-      std::string(GEOSPH_SOURCE_DIR) + "/cases/submerged_soil/submerged_soil.yaml";
-  const std::vector<std::string> set = {
-      "particles.dx=0.04", "time.end=0.15", "output.frame_interval=0.05",
-      "output.checkpoint_interval=0.05", "output.checkpoints_kept=10"};
-  const std::string a = (fs::path(testing::TempDir()) / "geosph_restart_seepage_a").string();
-  const std::string b = (fs::path(testing::TempDir()) / "geosph_restart_seepage_b").string();
-  fs::remove_all(a);
-  fs::remove_all(b);
-  CaseRequest rq;
-  rq.file = submerged;
-  rq.overrides = set;
-  rq.out_dir = a;
-  rq.quiet = true;
-  rq.threads = 2;
-  const auto full = run_case(rq);
-  const auto cps = checkpoints(a);
-  ASSERT_GE(cps.size(), 3u);
-  fs::copy(a, b, fs::copy_options::recursive);
-  rq.out_dir = b;
-  rq.restart = (fs::path(b) / "checkpoints" / cps.front().filename()).string();
-  const auto resumed = run_case(rq);
-  expect_same_state(load(cps.back(), submerged, {"particles.dx=0.04"}),
-                    load(checkpoints(b).back(), submerged, {"particles.dx=0.04"}));
-  EXPECT_LT(resumed.report.steps_this_run, full.report.steps_this_run);
-  EXPECT_EQ(read(fs::path(a) / "probes.csv"), read(fs::path(b) / "probes.csv"));
+  expect_restart_bit_for_bit("submerged_soil/submerged_soil.yaml",
+                             {"time.end=0.15", "output.frame_interval=0.05",
+                              "output.checkpoint_interval=0.05", "output.checkpoints_kept=10"},
+                             "particles.dx=0.04", "seepage");
 }
 
 TEST(Restart, WrongCheckpointIsAClearError) {

@@ -1,26 +1,17 @@
 // Coarse saturated soil-water benchmarks (REFERENCES.md section 4); full-resolution figures in
 // docs/VALIDATION.md.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
-
-#include "apps/case/run_case.hpp"
+#include "tests/case_runner.hpp"
 
 using namespace geosph;
 
 namespace {
 CaseOutcome run(const std::string& rel, std::vector<std::string> overrides,
                 const std::string& tag) {
-  CaseRequest rq;
-  rq.file = std::string(GEOSPH_SOURCE_DIR) + "/cases/" + rel;
-  rq.overrides = std::move(overrides);
-  rq.out_dir = (std::filesystem::path(testing::TempDir()) /
-                ("geosph_seepage_" + tag + "_" + std::to_string(getpid())))
-                   .string();
-  rq.quiet = true;
-  return run_case(rq);
+  return testing_support::run_shipped_case(rel, std::move(overrides), "seepage_" + tag);
 }
+using testing_support::mean;
 // Mean of a probe over t0 <= t (after the start-up transient; the pore water's acoustic waves
 // make single samples noisy).
 double mean_after(const CaseOutcome& r, const std::string& probe, double t0) {
@@ -46,11 +37,6 @@ Darcy darcy(const CaseOutcome& r) {
   const double h_high = mean_after(r, "p_high", 0.4) / gamma_w + 0.45;
   return {-mean_after(r, "flux", 0.4), (h_high - h_low) / 0.1,
           mean_after(r, "level_left", 0.4) - mean_after(r, "level_right", 0.4)};
-}
-double mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
 }
 }  // namespace
 

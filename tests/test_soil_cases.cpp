@@ -1,30 +1,16 @@
 // Coarse soil benchmarks (REFERENCES.md section 3); full-resolution figures in docs/VALIDATION.md.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
-
-#include "apps/case/run_case.hpp"
+#include "tests/case_runner.hpp"
 
 using namespace geosph;
 
 namespace {
 CaseOutcome run(const std::string& rel, std::vector<std::string> overrides,
                 const std::string& tag) {
-  CaseRequest rq;
-  rq.file = std::string(GEOSPH_SOURCE_DIR) + "/cases/" + rel;
-  rq.overrides = std::move(overrides);
-  rq.out_dir = (std::filesystem::path(testing::TempDir()) /
-                ("geosph_soil_" + tag + "_" + std::to_string(getpid())))
-                   .string();
-  rq.quiet = true;
-  return run_case(rq);
+  return testing_support::run_shipped_case(rel, std::move(overrides), "soil_" + tag);
 }
-double mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
+using testing_support::mean;
 }  // namespace
 
 // Column at rest: sigma_v = -rho g (H - z), sigma_h = K0 sigma_v; the normalised L2 error falls

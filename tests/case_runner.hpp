@@ -1,0 +1,34 @@
+// Runs a shipped case (cases/REL) quietly into a temporary folder of its own, for the
+// verification tests.
+#pragma once
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "apps/case/run_case.hpp"
+
+namespace geosph::testing_support {
+
+inline CaseOutcome run_shipped_case(const std::string& rel, std::vector<std::string> overrides,
+                                    const std::string& tag) {
+  CaseRequest rq;
+  rq.file = std::string(GEOSPH_SOURCE_DIR) + "/cases/" + rel;
+  rq.overrides = std::move(overrides);
+  rq.out_dir = (std::filesystem::path(testing::TempDir()) /
+                ("geosph_" + tag + "_" + std::to_string(getpid())))
+                   .string();
+  rq.quiet = true;
+  return run_case(rq);
+}
+
+inline double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return s / static_cast<double>(v.size());
+}
+
+}  // namespace geosph::testing_support
