@@ -86,3 +86,12 @@ TEST(DarcyColumn, FluxIsConductivityTimesGradientAndLinearInK) {
   EXPECT_GT(da.gradient, 1.0);  // the flow is driven: a gradient, not a hydrostatic column
   EXPECT_NEAR(a.results.at("plug_top"), 0.5, 0.02);
 }
+
+// The same state in 3D (a 0.3 m x 0.3 m tank, H_soil / dx = 8): p_w within the hydrostatic
+// 2 %, sigma'_v within the dry column's 10 %, the mudline still.
+TEST(SubmergedSoil3D, PorePressureAndEffectiveStressAtRest) {
+  const auto r = run("submerged_soil_3d/submerged_soil_3d.yaml", {}, "3d");
+  EXPECT_LT(r.results.at("max_pore_pressure_error"), 0.02);
+  EXPECT_LT(r.results.at("max_sigma_v_error"), 0.1);
+  EXPECT_NEAR(r.results.at("mudline"), 0.3, 1e-3);
+}
