@@ -88,9 +88,10 @@ TEST(DarcyColumn, FluxIsConductivityTimesGradientAndLinearInK) {
 }
 
 // The same state in 3D (a 0.3 m x 0.3 m tank, H_soil / dx = 8): p_w within the hydrostatic
-// 2 %, sigma'_v within the dry column's 10 %, the mudline still.
+// 2 %, sigma'_v within the dry column's 10 %, the mudline still, over 0.4 s (the pore-pressure
+// error peaks at 0.02 s; sigma'_v is at 0.0851 by 0.4 s and 0.0862 at 1 s).
 TEST(SubmergedSoil3D, PorePressureAndEffectiveStressAtRest) {
-  const auto r = run("submerged_soil_3d/submerged_soil_3d.yaml", {}, "3d");
+  const auto r = run("submerged_soil_3d/submerged_soil_3d.yaml", {"time.end=0.4"}, "3d");
   EXPECT_LT(r.results.at("max_pore_pressure_error"), 0.02);
   EXPECT_LT(r.results.at("max_sigma_v_error"), 0.1);
   EXPECT_NEAR(r.results.at("mudline"), 0.3, 1e-3);
