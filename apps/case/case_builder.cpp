@@ -385,7 +385,6 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   };
   std::vector<Thin> thin_walls;
   std::vector<std::size_t> soil_and_water_walls;  // the soil twins of walls that hold both
-  std::vector<std::size_t> water_walls;           // the layers of walls that hold water
   for (const auto& wc : root.list("walls")) {
     const std::string name = wc.string("name");
     check_name<D>(wc, "name", name);
@@ -419,7 +418,6 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
                          dx};
       reg.walls.create(model, wc, ctx);
       if (both && for_soil) soil_and_water_walls.push_back(l);
-      if (!for_soil && model == "dummy") water_walls.push_back(l);
     }
     wc.done();
     if (!geo.segments.empty()) thin_walls.push_back({name, geo.segments});
@@ -431,9 +429,9 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     if (!water || !soil) sc.fail_here("a seepage coupling needs a water and a soil layer");
     if (soil_setup.grain_density <= 0.0)
       sc.fail_here("a seepage coupling needs soil.porosity and soil.grain_density");
-    coupling =
-        make_seepage_coupling<D>(sc, soil->layer(), water->layer(), soil_and_water_walls,
-                                 water_walls, soil_setup.grain_density, rho0, reg.seepage_laws);
+    coupling = make_seepage_coupling<D>(sc, soil->layer(), water->layer(), soil_and_water_walls,
+                                        water->dummy_walls(), soil_setup.grain_density, rho0,
+                                        reg.seepage_laws);
     water->make_porous(world.layers[water->layer()]);
     coupling->declare_fields(world.layers[soil->layer()]);
     sc.done();
@@ -452,7 +450,6 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       if (initial_pressure == "hydrostatic")
         rho = water->eos().density(rho0 * g_abs * (fluid.top[i] - fluid.x[i][D - 1]));
       L.push_back(fluid.x[i], fluid.v[i], mass * rho / rho0, rho);
-      if (coupling) L.scalar(kPorosity).back() = 1.0;  // the coupling sets it before any use
     }
     if (L.size() == 0) water_cfg.fail("blocks", "no water particle is left outside the walls");
     fluid = Lattice{};  // the layer holds the particles now

@@ -49,13 +49,15 @@ class SeepageCoupling final : public Component<D> {
 
   void declare_fields(ParticleSet<D>& soil) const { soil.add_scalar(kPorePressure); }
 
-  // The porosity of the water particles, before the water's pressure is computed from it. On
-  // the first step the water, built at its intrinsic density, takes its partial density n rho_w.
+  // The porosity of the water particles, before the water's pressure is computed from it, and
+  // in the same water <- soil loop the water's drag. On the first step the water, built at its
+  // intrinsic density, takes its partial density n rho_w.
   void prepare(World<D>& w) override {
     auto& Wt = w.layers[water_];
+    water_drag_.resize(Wt.owned());
     std::vector<Source<D>> src{{soil_, &w.layers[soil_], 0}};
     for (std::size_t k : walls_) src.push_back({k, &w.layers[k], 1});
-    Porosity in{Wt.scalar(kPorosity), p_.grain_density};
+    WaterSide in{Wt.scalar(kPorosity), water_drag_, p_.grain_density, gamma_over_k()};
     run_interaction<D>(w.neighbours, water_, Wt, src, w.kernel, in);
     if (!partial_) {
       const auto& n = Wt.scalar(kPorosity);
@@ -67,23 +69,15 @@ class SeepageCoupling final : public Component<D> {
     }
   }
 
-  // Buoyancy on the soil, and the drag rates and partner velocities of both layers.
+  // Buoyancy on the soil, and the soil's drag (after the water's prepare: it needs p_w).
   void interact(World<D>& w) override {
     auto& S = w.layers[soil_];
     auto& Wt = w.layers[water_];
-    // k is a hydraulic conductivity: gamma_w takes standard gravity whatever the case's body
-    // force (a test without gravity still drains).
-    const double drag = p_.water_density * kStandardGravity / p_.hydraulic_conductivity;
     soil_drag_.resize(S.owned());
-    water_drag_.resize(Wt.owned());
-    SoilSide ss{S, S.scalar(kPorePressure), soil_drag_, p_.grain_density, drag};
+    SoilSide ss{S, S.scalar(kPorePressure), soil_drag_, p_.grain_density, gamma_over_k()};
     std::vector<Source<D>> src{{water_, &Wt, 0}};
     for (std::size_t k : water_walls_) src.push_back({k, &w.layers[k], 1});
     run_interaction<D>(w.neighbours, soil_, S, src, w.kernel, ss);
-    WaterSide ws{Wt, water_drag_, p_.grain_density, drag};
-    std::vector<Source<D>> soil_src{{soil_, &S, 0}};
-    for (std::size_t k : walls_) soil_src.push_back({k, &w.layers[k], 1});
-    run_interaction<D>(w.neighbours, water_, Wt, soil_src, w.kernel, ws);
   }
 
   // v_new = (v_base + s a + s beta v_partner) / (1 + s beta) over the coming velocity step s
@@ -109,8 +103,16 @@ class SeepageCoupling final : public Component<D> {
   }
 
  private:
+  // k is a hydraulic conductivity: gamma_w takes standard gravity whatever the case's body
+  // force (a test without gravity still drains).
+  double gamma_over_k() const {
+    return p_.water_density * kStandardGravity / p_.hydraulic_conductivity;
+  }
+
+  // Per unit mixture volume (kg/m^3/s); divided by the particle's own partial density it is the
+  // drag rate, 1/s.
   struct Drag {
-    double beta = 0.0;                // drag rate, 1/s
+    double coefficient = 0.0;
     Vec<D> partner = Vec<D>::Zero();  // partner velocity the drag pulls toward
   };
 
@@ -118,7 +120,7 @@ class SeepageCoupling final : public Component<D> {
     std::vector<double> out;
     out.reserve(drag.size() * (D + 1));
     for (const Drag& d : drag) {
-      out.push_back(d.beta);
+      out.push_back(d.coefficient);
       for (int k = 0; k < D; ++k) out.push_back(d.partner[k]);
     }
     return out;
@@ -131,7 +133,7 @@ class SeepageCoupling final : public Component<D> {
     std::vector<Drag> out(it->second.size() / (D + 1));
     for (std::size_t i = 0; i < out.size(); ++i) {
       const double* v = it->second.data() + i * (D + 1);
-      out[i].beta = v[0];
+      out[i].coefficient = v[0];
       for (int k = 0; k < D; ++k) out[i].partner[k] = v[1 + k];
     }
     return out;
@@ -143,41 +145,16 @@ class SeepageCoupling final : public Component<D> {
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
       const Drag& d = drag[i];
-      if (d.beta == 0.0) continue;
+      if (d.coefficient == 0.0) continue;
+      const double beta = d.coefficient / L.rho[i];
       const Vec<D> base = euler ? L.v[i] : v_prev[i];
-      const Vec<D> v_new = (base + s * L.a[i] + s * d.beta * d.partner) / (1.0 + s * d.beta);
+      const Vec<D> v_new = (base + s * L.a[i] + s * beta * d.partner) / (1.0 + s * beta);
       L.a[i] = (v_new - base) / s;
     }
   }
 
-  // n_i = 1 - solid fraction; walls count as soil of the porosity of the soil around them.
-  struct Porosity {
-    struct Acc {
-      double solid = 0.0, soil_cover = 0.0, wall_cover = 0.0;
-    };
-    std::vector<double>& porosity;
-    double grain_density;
-    Acc initialize(std::size_t) const { return {}; }
-    void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
-                  const Pair<D>& pr) const {
-      const auto& o = *s.set;
-      const double vw = o.m[j] / o.rho[j] * pr.w;
-      if (s.tag == 1) {
-        acc.wall_cover += vw;
-        return;
-      }
-      acc.soil_cover += vw;
-      acc.solid += vw * o.rho[j] / grain_density;  // V_j (1 - n_j) W, 1 - n_j = rho_j / rho_s
-    }
-    void update(std::size_t i, const Acc& acc) const {
-      double solid = acc.solid;
-      if (acc.soil_cover > 0.0) solid += acc.wall_cover * acc.solid / acc.soil_cover;
-      porosity[i] = std::clamp(1.0 - solid, 0.01, 1.0);
-    }
-  };
-
   // Soil i from water j: pore pressure (Shepard), buoyancy -(1/rho_s) sum V_j (p_j - p_i) grad W,
-  // drag rate n_i^2 gamma_w / k sum V_j W / rho_bar_i toward sum V_j v_j W / sum V_j W.
+  // drag n_i^2 gamma_w / k sum V_j W toward sum V_j v_j W / sum V_j W.
   struct SoilSide {
     struct Acc {
       double cover = 0.0, pw = 0.0, drag_cover = 0.0, wall_cover = 0.0;
@@ -213,20 +190,23 @@ class SeepageCoupling final : public Component<D> {
       pore_pressure[i] = p;
       soil.a[i] -= (acc.p_grad - p * acc.grad) / grain_density;
       const double n = 1.0 - soil.rho[i] / grain_density;
-      drag[i] = acc.drag_cover > 0.0 ? Drag{n * n * gamma_over_k * acc.drag_cover / soil.rho[i],
-                                            acc.vw / acc.drag_cover}
-                                     : Drag{};
+      drag[i] = acc.drag_cover > 0.0
+                    ? Drag{n * n * gamma_over_k * acc.drag_cover, acc.vw / acc.drag_cover}
+                    : Drag{};
     }
   };
 
-  // Water i from soil j: drag rate sum n_j^2 gamma_w / k V_j W / rho_bar_i toward the
-  // same-weighted soil velocity (the soil particle's porosity on both sides of a pair).
+  // Water i from soil j: the porosity n_i = 1 - sum V_j (1 - n_j) W, and the drag
+  // sum n_j^2 gamma_w / k V_j W toward the same-weighted soil velocity (the soil particle's
+  // porosity on both sides of a pair). Walls that hold both layers count as soil of the
+  // porosity around them: without it the porosity rises at a base, the drag there is a kernel's
+  // deficit weaker and the water short-cuts along the wall.
   struct WaterSide {
     struct Acc {
-      double c = 0.0, soil_cover = 0.0, wall_cover = 0.0;
+      double solid = 0.0, c = 0.0, soil_cover = 0.0, wall_cover = 0.0;
       Vec<D> cv = Vec<D>::Zero();
     };
-    const ParticleSet<D>& water;
+    std::vector<double>& porosity;
     std::vector<Drag>& drag;
     double grain_density, gamma_over_k;
     Acc initialize(std::size_t) const { return {}; }
@@ -241,18 +221,20 @@ class SeepageCoupling final : public Component<D> {
       const double n = 1.0 - o.rho[j] / grain_density;
       const double c = n * n * gamma_over_k * vw;
       acc.soil_cover += vw;
+      acc.solid += vw * o.rho[j] / grain_density;  // V_j (1 - n_j) W, 1 - n_j = rho_j / rho_s
       acc.c += c;
       acc.cv += c * o.v[j];
     }
-    // Beside an impermeable wall the soil continues into it (as for the porosity): without it
-    // the drag there is a kernel's deficit weaker and the water short-cuts along the wall.
     void update(std::size_t i, const Acc& acc) const {
+      double solid = acc.solid;
+      if (acc.soil_cover > 0.0) solid += acc.wall_cover * acc.solid / acc.soil_cover;
+      porosity[i] = std::clamp(1.0 - solid, 0.01, 1.0);
       if (!(acc.c > 0.0)) {
         drag[i] = {};
         return;
       }
       const double extend = 1.0 + acc.wall_cover / acc.soil_cover;
-      drag[i] = {extend * acc.c / water.rho[i], acc.cv / acc.c};
+      drag[i] = {extend * acc.c, acc.cv / acc.c};
     }
   };
 
@@ -260,7 +242,7 @@ class SeepageCoupling final : public Component<D> {
   std::vector<std::size_t> walls_, water_walls_;
   SeepageParameters p_;
   bool partial_ = false;
-  std::vector<Drag> soil_drag_, water_drag_;  // interact -> before_drift scratch
+  std::vector<Drag> soil_drag_, water_drag_;  // prepare / interact -> before_drift scratch
 };
 
 }  // namespace geosph

@@ -2,8 +2,10 @@
 // viscosity and gravity, XSPH, optional delta-SPH density diffusion with a hydrostatic correction.
 // Pore water (a seepage coupling with a soil layer): particles carry the partial density
 // n rho_w, the equation of state takes the intrinsic rho_w = rho / n with the porosity n that the
-// coupling interpolates from the soil, and the pressure gradient takes the difference form
-// -(1/rho_w,i) sum_j V_j (p_j - p_i) grad W (REFERENCES 4), which keeps a submerged mudline still.
+// coupling interpolates from the soil, and the pressure term is -(1/rho_w,i) sum_j V_j (p_i + p_j)
+// grad W with the mixture volumes V_j = m_j / rho_j: one 1/rho_w,i for every neighbour, so no jump
+// at a mudline, and unlike the difference form of REFERENCES 4 it holds a free surface above
+// (docs/VALIDATION.md).
 #pragma once
 
 #include <algorithm>
@@ -44,6 +46,7 @@ class WaterPhase final : public Component<D>, public FluidLayer {
   std::size_t layer() const override { return layer_; }
   double density_for_pressure(double p) const override { return eos_->density(p); }
   void add_dummy_wall(std::size_t layer) override { dummy_walls_.push_back(layer); }
+  const std::vector<std::size_t>& dummy_walls() const { return dummy_walls_; }
   void add_repulsive_wall(const RepulsiveWall& w) override { repulsive_.push_back(w); }
 
   // The water layer carries the XSPH velocity correction (the drift adds it).
@@ -54,7 +57,6 @@ class WaterPhase final : public Component<D>, public FluidLayer {
     porous_ = true;
     L.add_scalar(kPorosity, 1.0);
   }
-  bool porous() const { return porous_; }
 
   void prepare(World<D>& w) override {
     auto& L = w.layers[layer_];
