@@ -58,8 +58,8 @@ endif()
 add_library(geosph_constitutive constitutive/eos/register.cpp constitutive/soil/register.cpp)
 target_link_libraries(geosph_constitutive PUBLIC geosph_core)
 
-add_library(geosph_phases phases/couplings/register.cpp)
-target_link_libraries(geosph_phases PUBLIC geosph_core)
+add_library(geosph_phases phases/register.cpp phases/couplings/register.cpp)
+target_link_libraries(geosph_phases PUBLIC geosph_constitutive geosph_core)
 
 add_library(geosph_boundaries boundaries/register.cpp)
 target_link_libraries(geosph_boundaries PUBLIC geosph_core)

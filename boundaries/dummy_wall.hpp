@@ -21,7 +21,17 @@ class DummyWall final : public Component<D> {
 
   std::string name() const override { return name_; }
 
-  void interact(World<D>& w) override {
+  std::vector<Stage<D>> stages(const World<D>& w) override {
+    const std::string wall = w.layers[wall_].name(), fluid = w.layers[fluid_].name();
+    std::vector<std::string> at_fluid{"x", "p", "rho"};
+    if (w.layers[fluid_].has_scalar(kPorosity)) at_fluid.push_back(kPorosity);
+    return {{"wall pressure from the fluid", wall, {fluid}, fields_of(fluid, at_fluid),
+             fields_of(wall, {"x", "normal"}), fields_of(wall, {"p", "rho", "m"}),
+             [this](World<D>& world) { extrapolate(world); }}};
+  }
+
+ private:
+  void extrapolate(World<D>& w) {
     auto& W = w.layers[wall_];
     const auto& F = w.layers[fluid_];
     if (!W.has_scalar("volume")) {
@@ -36,7 +46,6 @@ class DummyWall final : public Component<D> {
     run_interaction<D>(w.neighbours, wall_, W, src, w.kernel, ex);
   }
 
- private:
   struct Extrapolate {
     struct Acc {
       double w = 0.0, pw = 0.0;

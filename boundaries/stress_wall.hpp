@@ -15,14 +15,21 @@ class StressWall final : public Component<D> {
       : name_(std::move(name)), wall_(wall_layer), soil_(soil_layer) {}
   std::string name() const override { return name_; }
 
-  void interact(World<D>& w) override {
+  std::vector<Stage<D>> stages(const World<D>& w) override {
+    const std::string wall = w.layers[wall_].name(), soil = w.layers[soil_].name();
+    return {{"wall stress from the soil", wall, {soil}, fields_of(soil, {"x", "stress", "rho"}),
+             fields_of(wall, {"x", "normal"}), fields_of(wall, {"stress"}),
+             [this](World<D>& world) { extrapolate(world); }}};
+  }
+
+ private:
+  void extrapolate(World<D>& w) {
     auto& W = w.layers[wall_];
     const auto& S = w.layers[soil_];
     Extrapolate ex{W.tensor("stress"), W.vector("normal"), S.tensor("stress"), w.gravity};
     run_interaction<D>(w.neighbours, wall_, W, {{soil_, &S, 0}}, w.kernel, ex);
   }
 
- private:
   struct Extrapolate {
     struct Acc {
       double w = 0.0;

@@ -1,5 +1,7 @@
 #include "core/config.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -50,6 +52,32 @@ void Config::record(const std::string& key, const std::string& value, bool is_de
   (*resolved_)[dotted(key)] = is_default ? value + "  # default" : value;
 }
 
+namespace {
+// A list item of a --set path: by index (walls.1) or by the item's name, or its model where it
+// has no name (phases.soil, couplings.seepage).
+std::size_t list_item(const YAML::Node& list, const std::string& part, const std::string& ov) {
+  const bool digits = !part.empty() && std::all_of(part.begin(), part.end(), [](unsigned char c) {
+    return std::isdigit(c) != 0;
+  });
+  if (digits) {
+    const std::size_t idx = std::stoul(part);
+    if (idx >= list.size()) throw ConfigError("--set " + ov + ": list index out of range");
+    return idx;
+  }
+  std::string names;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const YAML::Node item = list[k];
+    if (!item.IsMap()) continue;
+    const YAML::Node key = item["name"] ? item["name"] : item["model"];
+    if (!key || !key.IsScalar()) continue;
+    if (key.Scalar() == part) return k;
+    names += (names.empty() ? "" : ", ") + key.Scalar();
+  }
+  throw ConfigError("--set " + ov + ": no list item is named '" + part +
+                    "' (give an index or one of: " + (names.empty() ? "none" : names) + ")");
+}
+}  // namespace
+
 Config Config::load_string(const std::string& text, const std::string& name,
                            const std::vector<std::string>& overrides) {
   auto origin = std::make_shared<ConfigOrigin>();
@@ -86,14 +114,7 @@ Config Config::load_string(const std::string& text, const std::string& name,
       YAML::Node cur = chain.back();
       YAML::Node next;
       if (cur.IsSequence()) {
-        std::size_t idx = 0;
-        try {
-          idx = std::stoul(parts[k]);
-        } catch (...) {
-          throw ConfigError("--set " + ov + ": '" + parts[k] + "' must be a list index");
-        }
-        if (idx >= cur.size()) throw ConfigError("--set " + ov + ": list index out of range");
-        next = cur[idx];
+        next = cur[list_item(cur, parts[k], ov)];
       } else {
         if (!cur.IsMap() && !cur.IsNull())
           throw ConfigError("--set " + ov + ": '" + parts[k] + "' is a value, not a mapping of keys");
@@ -107,14 +128,7 @@ Config Config::load_string(const std::string& text, const std::string& name,
     }
     YAML::Node last = chain.back();
     if (last.IsSequence()) {
-      std::size_t idx = 0;
-      try {
-        idx = std::stoul(parts.back());
-      } catch (...) {
-        throw ConfigError("--set " + ov + ": '" + parts.back() + "' must be a list index");
-      }
-      if (idx >= last.size()) throw ConfigError("--set " + ov + ": list index out of range");
-      last[idx] = parsed;
+      last[list_item(last, parts.back(), ov)] = parsed;
     } else if (last.IsMap() || last.IsNull()) {
       last[parts.back()] = parsed;
     } else {

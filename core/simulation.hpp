@@ -7,11 +7,14 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "core/parallel.hpp"
+#include "core/schedule.hpp"
 #include "core/world.hpp"
 
 namespace geosph {
@@ -49,8 +52,32 @@ class Simulation {
       L.scalar("density_previous") = L.rho;
     }
     sort_layers(true);
+    for (auto& c : components) c->start(world);
     evaluate_rates();
     world.dt = next_dt();
+  }
+
+  // The step's stages in run order, built from the components' declarations on first use.
+  const Schedule<D>& schedule() {
+    if (!schedule_) {
+      std::vector<Stage<D>> all;
+      for (auto& c : components)
+        for (auto& st : c->stages(world)) all.push_back(std::move(st));
+      std::set<std::string> given, moved;
+      for (std::size_t l = 0; l < world.layers.size(); ++l) {
+        const auto& L = world.layers[l];
+        std::vector<std::string> names{"x", "v", "m", "rho", "id"};
+        for (const auto& [k, v] : L.scalars()) names.push_back(k);
+        for (const auto& [k, v] : L.vectors()) names.push_back(k);
+        for (const auto& [k, v] : L.tensors()) names.push_back(k);
+        for (const auto& f : names) {
+          given.insert(L.name() + "." + f);
+          if (world.integrated[l]) moved.insert(L.name() + "." + f);
+        }
+      }
+      schedule_ = make_schedule<D>(std::move(all), given, moved);
+    }
+    return *schedule_;
   }
 
   void step() {
@@ -68,6 +95,8 @@ class Simulation {
   }
 
  private:
+  std::optional<Schedule<D>> schedule_;
+
   void evaluate_rates() {
     for (std::size_t l = 0; l < world.layers.size(); ++l) {
       if (!world.integrated[l]) continue;
@@ -82,8 +111,7 @@ class Simulation {
         if (xsph) xsph[i].setZero();
       }
     }
-    for (auto& c : components) c->prepare(world);
-    for (auto& c : components) c->interact(world);
+    for (auto& st : schedule().stages) st.run(world);
   }
 
   void sort_layers(bool resort) {

@@ -11,6 +11,7 @@
 #include "core/kernel.hpp"
 #include "core/neighbours.hpp"
 #include "core/particles.hpp"
+#include "core/stage.hpp"
 
 namespace geosph {
 
@@ -61,10 +62,12 @@ class Component {
  public:
   virtual ~Component() = default;
   virtual std::string name() const = 0;
-  // Per-particle state before any pair loop (pressure from density, stress, ...).
-  virtual void prepare(World<D>&) {}
-  // Pair loops, in component order: boundary values first, then the rates of each layer.
-  virtual void interact(World<D>&) {}
+  // The stages this component adds to each step's rate evaluation, with what they read and
+  // write; the schedule orders them (core/schedule.hpp).
+  virtual std::vector<Stage<D>> stages(const World<D>&) { return {}; }
+  // Once, after the first neighbour search of a new run (not on a restart): state that needs
+  // the neighbours of the initial configuration.
+  virtual void start(World<D>&) {}
   // Before and after positions move (monitors, constraints).
   virtual void before_drift(World<D>&) {}
   virtual void after_drift(World<D>&) {}

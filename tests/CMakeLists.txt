@@ -44,3 +44,4 @@ target_compile_definitions(test_plugins PRIVATE GEOSPH_BINARY="$<TARGET_FILE:geo
 add_dependencies(test_plugins geosph geosph_test_von_mises geosph_test_not_a_plugin)
 geosph_test(test_strength_reduction unit)
 geosph_test(test_probes unit)
+geosph_test(test_schedule unit)

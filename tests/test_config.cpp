@@ -56,7 +56,7 @@ TEST(ShippedCases, AllValidate) {
 
 TEST(Overrides, SetChangesAValueAndIsValidated) {
   const std::string file = std::string(GEOSPH_SOURCE_DIR) + "/cases/hydrostatic/hydrostatic.yaml";
-  const Config c = Config::load_file(file, {"particles.dx=0.05", "water.eos.sound_speed=40"});
+  const Config c = Config::load_file(file, {"particles.dx=0.05", "phases.water.eos.sound_speed=40"});
   EXPECT_DOUBLE_EQ(c.child("particles").number("dx"), 0.05);
   try {
     check_case(file, {"particles.dx=-1"});
@@ -103,7 +103,8 @@ TEST(Geometry, PolylineWallBuildsWithSharedCornersOnce) {
   {
     std::ofstream out(file);
     out << "name: poly\nparticles: {dx: 0.05}\ntime: {end: 0.01}\n"
-           "water:\n  eos: {model: tait, sound_speed: 20}\n  blocks:\n    - {min: [0, 0], max: [0.5, 0.5]}\n"
+           "phases:\n  - name: water\n    model: water\n    eos: {model: tait, sound_speed: 20}\n"
+           "    blocks:\n      - {min: [0, 0], max: [0.5, 0.5]}\n"
            "walls:\n  - {name: tank, box: {min: [0, 0], max: [1, 1], open: [top]}}\n"
            "  - {name: step, layers: 1, polyline: {points: [[0.6, 0.3], [0.8, 0.3], [0.8, 0.6]]}}\n";
   }

@@ -51,7 +51,7 @@ TEST(Outputs, RunWritesParaViewHdf5ProbesAndSummary) {
   EXPECT_GT(out.report.steps, 0u);
   const std::string resolved = read(d / "sheet_pile.resolved.yaml");
   EXPECT_NE(resolved.find("particles.dx: 0.04"), std::string::npos) << resolved;
-  EXPECT_NE(resolved.find("water.xsph: 0.001"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("phases.0.xsph: 0.001"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("time.sort_interval: 25  # default"), std::string::npos) << resolved;
 }
 
@@ -101,7 +101,7 @@ TEST(CommandLine, ExitCodesAndMessages) {
   EXPECT_EQ(
       run("run " + sheet_pile + " --quiet --out " + out +
           " --set particles.dx=0.04 --set time.end=1 --set time.cfl=0.99 --set time.dt_max=0.01"
-          " --set water.eos.sound_speed=3"),
+          " --set phases.water.eos.sound_speed=3"),
       1);
   const std::string stopped = read(log);
   EXPECT_NE(stopped.find("run stopped: step"), std::string::npos) << stopped;

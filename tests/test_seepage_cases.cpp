@@ -77,7 +77,7 @@ TEST(DarcyColumn, FluxIsConductivityTimesGradientAndLinearInK) {
   const auto a = run("darcy_column/darcy_column.yaml", {"particles.dx=0.02"}, "darcy_a");
   const auto b =
       run("darcy_column/darcy_column.yaml",
-          {"particles.dx=0.02", "couplings.seepage.hydraulic_conductivity=0.005"}, "darcy_b");
+          {"particles.dx=0.02", "couplings.seepage.law.hydraulic_conductivity=0.005"}, "darcy_b");
   const Darcy da = darcy(a), db = darcy(b);
   EXPECT_NEAR(da.flux / (0.01 * da.gradient), 1.0, 0.05);
   EXPECT_NEAR(db.flux / (0.005 * db.gradient), 1.0, 0.05);

@@ -36,7 +36,7 @@ TEST(StrengthReduction, GrowthOverTheWindowDecides) {
 
 TEST(StrengthReduction, KeysAreChecked) {
   const std::string base =
-      "name: s\nsoil:\n  law: {model: drucker_prager, young_modulus: 1e8, cohesion: 1e4, "
+      "name: s\nphases:\n  - name: soil\n    model: soil\n    law: {model: drucker_prager, young_modulus: 1e8, cohesion: 1e4, "
       "friction_angle: 20}\n"
       "probes:\n  - {name: crest, model: displacement, layer: soil}\n  - {name: top, model: "
       "surface_height, "
@@ -56,10 +56,13 @@ TEST(StrengthReduction, KeysAreChecked) {
   EXPECT_EQ(ok.cohesion, 1e4);
   EXPECT_EQ(ok.friction_angle, 20.0);
   std::string e = error("strength_reduction: {factors: {from: 1.0, to: 1.5}, probe: top}\n");
-  EXPECT_NE(e.find("sr.yaml:7:"), std::string::npos) << e;
+  EXPECT_NE(e.find("sr.yaml:9:"), std::string::npos) << e;
   EXPECT_NE(e.find("displacement probe"), std::string::npos) << e;
   e = error("strength_reduction: {factors: {from: 1.5, to: 1.0}, probe: crest}\n");
   EXPECT_NE(e.find("to must not be below from"), std::string::npos) << e;
   e = error("strength_reduction: {factors: {from: 1.0, to: 1.5}, probe: crest, growth: 1}\n");
   EXPECT_NE(e.find("growth"), std::string::npos) << e;
+  EXPECT_EQ(ok.layer, "soil");
+  e = error("strength_reduction: {factors: {from: 1.0, to: 1.5}, probe: crest, layer: rock}\n");
+  EXPECT_NE(e.find("no soil layer named 'rock'"), std::string::npos) << e;
 }

@@ -77,14 +77,11 @@ void BM_NeighbourRebuild(benchmark::State& st) {
 }
 BENCHMARK(BM_NeighbourRebuild)->Arg(20000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
-// One rate evaluation of every component of a case: its pair loops and wall extrapolation.
+// One rate evaluation of every stage of a case: its pair loops and wall extrapolation.
 void rate_evaluation(benchmark::State& st, Case<2>& cs) {
   auto& w = cs.sim.world;
   for (auto _ : st)
-    for (auto& c : cs.sim.components) {
-      c->prepare(w);
-      c->interact(w);
-    }
+    for (auto& stage : cs.sim.schedule().stages) stage.run(w);
   per_particle(st, w);
 }
 

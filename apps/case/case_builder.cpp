@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <cctype>
 #include <set>
 #include <sstream>
@@ -9,9 +10,7 @@
 #include "boundaries/crossing_monitor.hpp"
 #include "boundaries/wall_geometry.hpp"
 #include "core/lattice.hpp"
-#include "phases/couplings/seepage_config.hpp"
-#include "phases/soil/soil_config.hpp"
-#include "phases/water/water_config.hpp"
+#include "core/schedule.hpp"
 
 namespace geosph {
 
@@ -209,6 +208,49 @@ std::vector<bool> carved(const std::vector<Vec<D>>& fluid, const std::vector<Vec
   return drop;
 }
 
+// The keys of the case format before layers were a list, each with the form that replaced it.
+void reject_old_form(const Config& root) {
+  for (const char* layer : {"water", "soil"})
+    if (root.has(layer))
+      root.fail(layer, std::string("layers are listed under phases: now; write\n  phases:\n    - name: ") +
+                           layer + "\n      model: " + layer +
+                           "\n      ...  (the keys that were under " + layer + ":)");
+  if (root.has("couplings") && root.node()["couplings"].IsMap())
+    root.fail("couplings",
+              "is a list now; write\n  couplings:\n    - model: seepage\n      between: [soil, water]\n"
+              "      law: {model: darcy, hydraulic_conductivity: ...}");
+}
+
+// A wall's `holds`: the names of the layers it holds, each a phase of the case.
+std::vector<std::string> held_layers(const Config& wc, const std::vector<std::string>& phases) {
+  if (!wc.has("holds")) return {phases.front()};
+  const YAML::Node n = wc.node()["holds"];
+  if (n.IsScalar()) {
+    const std::string v = n.Scalar();
+    const std::string list = v == "soil_and_water" ? "[water, soil]" : "[" + v + "]";
+    wc.fail("holds", "is a list of layer names now: holds: " + list);
+  }
+  const auto held = wc.words("holds");
+  if (held.empty()) wc.fail("holds", "names no layer; give the layers the wall holds, e.g. [water]");
+  for (std::size_t k = 0; k < held.size(); ++k) {
+    if (std::find(phases.begin(), phases.end(), held[k]) == phases.end())
+      wc.fail("holds", "no layer named '" + held[k] + "'" +
+                           [&] {
+                             const std::string near = closest_match(held[k], phases);
+                             return near.empty() ? std::string() : " (did you mean '" + near + "'?)";
+                           }() +
+                           "; the case's layers: " + [&] {
+                             std::string s;
+                             for (const auto& p : phases) s += (s.empty() ? "" : ", ") + p;
+                             return s;
+                           }());
+    if (std::find(held.begin(), held.begin() + static_cast<long>(k), held[k]) !=
+        held.begin() + static_cast<long>(k))
+      wc.fail("holds", "names layer '" + held[k] + "' twice");
+  }
+  return held;
+}
+
 }  // namespace
 
 template <int D>
@@ -220,6 +262,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   cs->name = root.string("name");
   check_name<D>(root, "name", cs->name);
   root.string("description", "");
+  reject_old_form(root);
 
   const Config parts = root.child("particles");
   const double dx = parts.number("dx", Range::positive());
@@ -272,25 +315,39 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   cs->options.hdf5 = oc.boolean("hdf5", true);
   oc.done();
 
-  // Pore water and the soil skeleton overlap (a seepage coupling); otherwise the layers' blocks
-  // share one lattice of spacing dx and none may overlap.
-  const Config couplings = root.child_or_empty("couplings");
-  const bool seepage = couplings.has("seepage");
-  struct Placed {
+  // Phases: one layer each, its physics from the phase registry, its particles from its blocks.
+  struct Block {
     Vec<D> lo, hi;
-    const Config* layer;
+    Config cfg;
+    std::size_t phase;
   };
-  std::vector<Placed> placed;
+  struct PhaseEntry {
+    std::unique_ptr<Phase<D>> phase;
+    std::string name;
+    Config cfg;
+    std::vector<PlacedParticle<D>> placed;
+    std::vector<Vec<D>> wall_points;  // of the walls that hold it: they carve its blocks
+  };
+  std::vector<PhaseEntry> phases;
+  std::vector<Block> blocks;
+  std::vector<std::string> names;
+  std::set<std::string> taken;
   double planned = 0.0;
-  struct Lattice {
-    std::vector<Vec<D>> x, v;
-    std::vector<double> top;
-  };
-  auto read_blocks = [&](const Config& layer_cfg, Lattice& out) {
-    const auto blocks = layer_cfg.list("blocks");
-    if (blocks.empty())
-      layer_cfg.fail("blocks", "is required: at least one block {min: [...], max: [...]}");
-    for (const auto& b : blocks) {
+  const auto phase_list = root.list("phases");
+  if (phase_list.empty())
+    root.fail("phases", "is required: a list of layers, e.g. [{name: water, model: water, ...}]");
+  for (const auto& pc : phase_list) {
+    const std::string model = pc.string("model");
+    if (!reg.phases.contains(model)) pc.fail("model", reg.phases.unknown_message(model));
+    const std::string name = pc.string("name", model);
+    check_name<D>(pc, "name", name);
+    if (!taken.insert(name).second) pc.fail("name", "two layers named '" + name + "'");
+    const std::size_t layer = world.add_layer(name, true);
+    PhaseContext<D> ctx{world, layer, reg.eos, reg.soil_models};
+    PhaseEntry e{reg.phases.create(model, pc, ctx), name, pc, {}, {}};
+    const auto list = pc.list("blocks");
+    if (list.empty()) pc.fail("blocks", "is required: at least one block {min: [...], max: [...]}");
+    for (const auto& b : list) {
       const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
       double count = 1.0;
       for (int d = 0; d < D; ++d) count *= std::max(0.0, (hi[d] - lo[d]) / dx);
@@ -299,17 +356,6 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
         b.fail("max", "the blocks would make more than " +
                           std::to_string(static_cast<long>(max_particles)) +
                           " particles at dx = " + std::to_string(dx) + " (raise particles.max)");
-      for (std::size_t k = 0; k < placed.size(); ++k) {
-        if (seepage && placed[k].layer != &layer_cfg) continue;
-        bool overlap = true;
-        for (int d = 0; d < D; ++d)
-          overlap =
-              overlap && lo[d] < placed[k].hi[d] - 1e-9 * dx && placed[k].lo[d] < hi[d] - 1e-9 * dx;
-        if (overlap)
-          b.fail("min",
-                 "this block overlaps an earlier block: particles would sit on top of each other");
-      }
-      placed.push_back({lo, hi, &layer_cfg});
       for (int d = 0; d < D; ++d)
         if (!(hi[d] - lo[d] >= dx))
           b.fail("max", "must be at least one spacing above min on every axis");
@@ -327,11 +373,8 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
           b.fail("surface", "must span the block's x range, from min to max");
       }
       b.done();
-      const auto points = lattice_box<D>(lo, hi, dx);
-      out.x.reserve(out.x.size() + points.size());
-      out.v.reserve(out.v.size() + points.size());
-      out.top.reserve(out.top.size() + points.size());
-      for (const auto& x : points) {
+      blocks.push_back({lo, hi, b, phases.size()});
+      for (const auto& x : lattice_box<D>(lo, hi, dx)) {
         double top = hi[D - 1];
         if (!surface.empty()) {
           std::size_t k = 1;
@@ -340,158 +383,132 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
           top = std::min(top, surface[k - 1][1] + s * (surface[k][1] - surface[k - 1][1]));
           if (x[D - 1] > top) continue;
         }
-        out.x.push_back(x);
-        out.v.push_back(v);
-        out.top.push_back(top);
+        e.placed.push_back({x, v, top});
       }
     }
-  };
-
-  std::unique_ptr<WaterPhase<D>> water;
-  Lattice fluid;
-  std::string initial_pressure = "none";
-  double rho0 = 1000.0;
-  Config water_cfg = root.child_or_empty("water");
-  if (root.has("water")) {
-    const std::size_t layer = world.add_layer("water", true);
-    water = make_water_phase<D>(water_cfg, layer, reg.eos);
-    water->declare_fields(world.layers[layer]);
-    rho0 = water->eos().reference_density();
-    read_blocks(water_cfg, fluid);
-    initial_pressure = water_cfg.choice("initial_pressure", "hydrostatic", {"hydrostatic", "none"});
-    water_cfg.done();
+    pc.done();
+    names.push_back(name);
+    phases.push_back(std::move(e));
   }
 
-  std::unique_ptr<SoilPhase<D>> soil;
-  Lattice grains;
-  SoilSetup soil_setup;
-  Config soil_cfg = root.child_or_empty("soil");
-  if (root.has("soil")) {
-    const std::size_t layer = world.add_layer("soil", true);
-    soil = make_soil_phase<D>(soil_cfg, layer, reg.soil_models, soil_setup);
-    soil->declare_fields(world.layers[layer]);
-    read_blocks(soil_cfg, grains);
-    soil_cfg.done();
-  }
-
-  // Walls: particles from geometry, behaviour from the wall registry.
-  // A wall carves the blocks of the layers it holds: a screen that holds only the soil lets the
-  // water through, so the water fills it.
-  std::vector<Vec<D>> water_wall_points, soil_wall_points;
-  std::set<std::string> names{"water"};
+  // Walls: particles from geometry, behaviour from the wall registry. A wall is one layer for
+  // each layer it holds (the first keeps the wall's name, the others '<wall>_<layer>'), and
+  // carves the blocks of those layers only: a screen that holds the soil lets the water through.
   struct Thin {
     std::string name;
+    std::vector<std::string> held;
     std::vector<std::pair<Vec<2>, Vec<2>>> segments;
   };
   std::vector<Thin> thin_walls;
-  std::vector<std::size_t> soil_and_water_walls;  // the soil twins of walls that hold both
+  std::vector<std::map<std::string, std::size_t>> wall_layers;
+  std::vector<std::unique_ptr<Component<D>>> wall_components;
   for (const auto& wc : root.list("walls")) {
     const std::string name = wc.string("name");
     check_name<D>(wc, "name", name);
-    if (!names.insert(name).second) wc.fail("name", "two layers named '" + name + "'");
+    if (!taken.insert(name).second) wc.fail("name", "two layers named '" + name + "'");
     const std::string model = wc.string("model", "dummy");
     if (!reg.walls.contains(model)) wc.fail("model", reg.walls.unknown_message(model));
     const int layers = wc.integer("layers", 3, Range::closed(1, 20));
     const Geometry<D> geo = wall_geometry<D>(wc, dx, layers, max_particles);
-    const std::string holds =
-        wc.choice("holds", water ? "water" : "soil", {"water", "soil", "soil_and_water"});
-    if (holds != "soil" && !water) wc.fail("holds", "the case has no water layer");
-    if (holds != "water" && !soil) wc.fail("holds", "the case has no soil layer");
-    // A wall that holds both is two layers on the same points: the water's (pressure, the
-    // water's density) and the soil's, '<name>_soil' (stress, the soil's density).
-    const bool both = holds == "soil_and_water";
-    for (const bool for_soil : {false, true}) {
-      if (for_soil ? holds == "water" : holds == "soil") continue;
-      const std::string layer_name = both && for_soil ? name + "_soil" : name;
-      if (both && for_soil && !names.insert(layer_name).second)
+    const std::vector<std::string> held = held_layers(wc, names);
+    std::map<std::string, std::size_t> made;
+    for (std::size_t k = 0; k < held.size(); ++k) {
+      const std::string layer_name = k == 0 ? name : name + "_" + held[k];
+      if (k > 0 && !taken.insert(layer_name).second)
         wc.fail("name", "two layers named '" + layer_name + "'");
+      PhaseEntry& owner = phases[static_cast<std::size_t>(
+          std::find(names.begin(), names.end(), held[k]) - names.begin())];
       const std::size_t l = world.add_layer(layer_name, false);
       auto& L = world.layers[l];
       L.add_vector("normal");
-      const double rho_wall = for_soil ? soil_setup.density : rho0;
+      const double rho_wall = owner.phase->wall_density();
       for (const auto& p : geo.points) {
         L.push_back(p.x, Vec<D>::Zero(), rho_wall * std::pow(dx, D), rho_wall);
         L.vector("normal").back() = p.normal;
-        (for_soil ? soil_wall_points : water_wall_points).push_back(p.x);
+        owner.wall_points.push_back(p.x);
       }
-      WallContext<D> ctx{sim, l, for_soil ? nullptr : water.get(), for_soil ? soil.get() : nullptr,
-                         dx};
+      WallContext<D> ctx{sim, l, owner.phase->fluid(), owner.phase->solid(), dx};
       reg.walls.create(model, wc, ctx);
-      if (both && for_soil) soil_and_water_walls.push_back(l);
+      made[held[k]] = l;
     }
     wc.done();
-    if (!geo.segments.empty()) thin_walls.push_back({name, geo.segments});
+    wall_layers.push_back(made);
+    if (!geo.segments.empty()) thin_walls.push_back({name, held, geo.segments});
   }
+  // The walls' components run first in the component list, as they were made.
+  std::swap(wall_components, sim.components);
 
-  std::unique_ptr<SeepageCoupling<D>> coupling;
-  if (seepage) {
-    const Config sc = couplings.child("seepage");
-    if (!water || !soil) sc.fail_here("a seepage coupling needs a water and a soil layer");
-    if (soil_setup.grain_density <= 0.0)
-      sc.fail_here("a seepage coupling needs soil.porosity and soil.grain_density");
-    coupling = make_seepage_coupling<D>(sc, soil->layer(), water->layer(), soil_and_water_walls,
-                                        water->dummy_walls(), soil_setup.grain_density, rho0,
-                                        reg.seepage_laws);
-    water->make_porous(world.layers[water->layer()]);
-    coupling->declare_fields(world.layers[soil->layer()]);
-    sc.done();
-  }
-  couplings.done();
-
-  if (water) {
-    const auto drop = carved<D>(fluid.x, water_wall_points, dx);
-    auto& L = world.layers[water->layer()];
-    L.reserve(fluid.x.size());
-    const double mass = rho0 * std::pow(dx, D);
-    const double g_abs = world.gravity.norm();
-    for (std::size_t i = 0; i < fluid.x.size(); ++i) {
-      if (drop[i]) continue;
-      double rho = rho0;
-      if (initial_pressure == "hydrostatic")
-        rho = water->eos().density(rho0 * g_abs * (fluid.top[i] - fluid.x[i][D - 1]));
-      L.push_back(fluid.x[i], fluid.v[i], mass * rho / rho0, rho);
+  // Couplings: each joins the layers it names; those it lets overlap may share space.
+  std::vector<std::unique_ptr<Component<D>>> couplings;
+  std::set<std::pair<std::size_t, std::size_t>> may_overlap;
+  for (const auto& cc : root.list("couplings")) {
+    const std::string model = cc.string("model");
+    if (!reg.couplings.contains(model)) cc.fail("model", reg.couplings.unknown_message(model));
+    cc.string("name", model);
+    CouplingContext<D> ctx{world, {}, wall_layers, reg.seepage_laws};
+    std::vector<std::size_t> joined;
+    for (const auto& layer : cc.words("between")) {
+      const auto it = std::find(names.begin(), names.end(), layer);
+      if (it == names.end()) {
+        const std::string near = closest_match(layer, names);
+        cc.fail("between", "no layer named '" + layer + "'" +
+                               (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+      }
+      joined.push_back(static_cast<std::size_t>(it - names.begin()));
+      ctx.between.push_back(phases[joined.back()].phase.get());
     }
-    if (L.size() == 0) water_cfg.fail("blocks", "no water particle is left outside the walls");
-    fluid = Lattice{};  // the layer holds the particles now
-    const std::size_t wl = water->layer();
-    if (coupling) sim.components.push_back(std::move(coupling));  // the porosity comes first
-    sim.components.push_back(std::move(water));
-    if constexpr (D == 2) {
-      for (const auto& t : thin_walls) {
-        auto mon = std::make_unique<CrossingMonitor>(t.name, wl, t.segments);
+    couplings.push_back(reg.couplings.create(model, cc, ctx));
+    cc.done();
+    if (ctx.overlapping)
+      for (std::size_t a : joined)
+        for (std::size_t b : joined) may_overlap.insert({a, b});
+  }
+
+  // Blocks of one layer never overlap, nor those of layers no coupling lets share space.
+  for (std::size_t k = 0; k < blocks.size(); ++k)
+    for (std::size_t m = 0; m < k; ++m) {
+      const Block &a = blocks[k], &b = blocks[m];
+      if (a.phase != b.phase && may_overlap.count({a.phase, b.phase})) continue;
+      bool overlap = true;
+      for (int d = 0; d < D; ++d)
+        overlap = overlap && a.lo[d] < b.hi[d] - 1e-9 * dx && b.lo[d] < a.hi[d] - 1e-9 * dx;
+      if (overlap)
+        a.cfg.fail("min",
+                   "this block overlaps an earlier block: particles would sit on top of each other");
+    }
+
+  // Each phase places what the walls left of its blocks, with its initial state.
+  for (auto& e : phases) {
+    std::vector<Vec<D>> xs;
+    xs.reserve(e.placed.size());
+    for (const auto& p : e.placed) xs.push_back(p.x);
+    const auto drop = carved<D>(xs, e.wall_points, dx);
+    std::vector<PlacedParticle<D>> kept;
+    kept.reserve(e.placed.size());
+    for (std::size_t i = 0; i < e.placed.size(); ++i)
+      if (!drop[i]) kept.push_back(e.placed[i]);
+    if (kept.empty()) e.cfg.fail("blocks", "no particle of layer '" + e.name + "' is left outside the walls");
+    e.placed = {};
+    e.phase->place(world, kept);
+  }
+  for (auto& c : wall_components) sim.components.push_back(std::move(c));
+  for (auto& c : couplings) sim.components.push_back(std::move(c));
+  for (auto& e : phases) sim.components.push_back(std::move(e.phase));
+  // Thin walls count the fluid particles that cross them (a leak through a sheet pile).
+  if constexpr (D == 2) {
+    for (const auto& t : thin_walls)
+      for (std::size_t k = 0; k < t.held.size(); ++k) {
+        const std::size_t l = world.layer_index(t.held[k]);
+        bool fluid = false;
+        for (const auto& c : sim.components)
+          if (auto* p = dynamic_cast<Phase<D>*>(c.get()); p && p->layer() == l) fluid = p->fluid();
+        if (!fluid) continue;
+        auto mon = std::make_unique<CrossingMonitor>(t.name, l, t.segments);
         const CrossingMonitor* m = mon.get();
-        cs->counters.push_back(
-            {t.name + "_crossings", [m] { return static_cast<double>(m->crossings()); }});
+        cs->counters.push_back({t.name + (k == 0 ? "" : "_" + t.held[k]) + "_crossings",
+                                [m] { return static_cast<double>(m->crossings()); }});
         sim.components.push_back(std::move(mon));
       }
-    }
-  }
-  if (soil) {
-    const auto drop = carved<D>(grains.x, soil_wall_points, dx);
-    auto& L = world.layers[soil->layer()];
-    L.reserve(grains.x.size());
-    const double g_abs = world.gravity.norm();
-    for (std::size_t i = 0; i < grains.x.size(); ++i) {
-      if (drop[i]) continue;
-      L.push_back(grains.x[i], grains.v[i], soil_setup.density * std::pow(dx, D),
-                  soil_setup.density);
-      if (soil_setup.k0_initial) {
-        // Geostatic: sigma_v = -rho g (H - z), sigma_h = K0 sigma_v (plane strain: zz too); the
-        // effective stress below a water table is lighter by the buoyancy (1 - n) rho_w g.
-        const double z = grains.x[i][D - 1], top = grains.top[i];
-        double sv = -soil_setup.density * g_abs * (top - z);
-        if (soil_setup.grain_density > 0.0)
-          sv += soil_setup.density / soil_setup.grain_density * rho0 * g_abs *
-                std::max(0.0, std::min(top, soil_setup.water_table) - z);
-        Mat3 s = Mat3::Identity() * soil_setup.k0 * sv;
-        s(D - 1, D - 1) = sv;
-        L.tensor("stress").back() = s;
-        L.tensor("stress_previous").back() = s;
-      }
-    }
-    if (L.size() == 0) soil_cfg.fail("blocks", "no soil particle is left outside the walls");
-    grains = Lattice{};
-    sim.components.push_back(std::move(soil));
   }
 
   if (sim.control.check_domain)
@@ -523,8 +540,12 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     rc.done();
   }
   root.done();
-  if (world.particle_count() == 0)
-    root.fail_here("the case has no particles (add water: or soil: blocks)");
+  if (world.particle_count() == 0) root.fail_here("the case has no particles");
+  try {
+    sim.schedule();
+  } catch (const ScheduleError& e) {
+    root.fail_here(std::string("the step's stages cannot be ordered: ") + e.what());
+  }
   cs->options.case_name = cs->name;
   cs->options.case_text = case_text(root);
   cs->options.resolved_text = resolved_text(root);

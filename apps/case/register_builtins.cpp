@@ -5,6 +5,8 @@ namespace geosph {
 template <int D>
 void register_builtins(Registries<D>& r) {
   register_kernels<D>(r.kernels);
+  register_phases<D>(r.phases);
+  register_couplings<D>(r.couplings);
   register_equations_of_state(r.eos);
   register_soil_models(r.soil_models);
   register_walls<D>(r.walls);

@@ -7,13 +7,17 @@
 #include "core/kernel_registry.hpp"
 #include "core/probes/probe.hpp"
 #include "core/results.hpp"
+#include "phases/couplings/coupling_model.hpp"
 #include "phases/couplings/seepage_law.hpp"
+#include "phases/phase_model.hpp"
 
 namespace geosph {
 
 template <int D>
 struct Registries {
   KernelRegistry<D> kernels{"kernel"};
+  PhaseRegistry<D> phases{"phase model"};
+  CouplingRegistry<D> couplings{"coupling model"};
   EosRegistry eos{"equation of state"};
   SoilModelRegistry soil_models{"soil model"};
   WallRegistry<D> walls{"wall model"};

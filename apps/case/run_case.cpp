@@ -77,13 +77,22 @@ CaseOutcome run_dim(const Config& root, const CaseRequest& rq) {
 
 }  // namespace
 
-void check_case(const std::string& file, const std::vector<std::string>& overrides) {
+namespace {
+template <int D>
+std::string stages_of(const Config& root) {
+  auto cs = build_case<D>(root, case_registries<D>(root, builtin_registries<D>()));
+  try {
+    return describe(cs->sim.schedule());
+  } catch (const ScheduleError& e) {
+    throw ConfigError(root.file() + ": the step's stages cannot be ordered: " + e.what());
+  }
+}
+}  // namespace
+
+std::string check_case(const std::string& file, const std::vector<std::string>& overrides) {
   const Config root = Config::load_file(file, overrides);
   if (root.has("strength_reduction")) read_strength_reduction(root);
-  if (case_dimension(root) == 2)
-    build_case<2>(root, case_registries<2>(root, builtin_registries<2>()));
-  else
-    build_case<3>(root, case_registries<3>(root, builtin_registries<3>()));
+  return case_dimension(root) == 2 ? stages_of<2>(root) : stages_of<3>(root);
 }
 
 CaseOutcome run_case(const CaseRequest& rq) {

@@ -28,8 +28,9 @@ struct CaseOutcome {
   std::map<std::string, double> results;  // probe finals, named results and counters
 };
 
-// Validates only; throws ConfigError with file, line, column and key on bad input.
-void check_case(const std::string& file, const std::vector<std::string>& overrides);
+// Validates only, the order of the step's stages included; throws ConfigError with file, line,
+// column and key on bad input. Returns the stage list (`geosph check --stages`).
+std::string check_case(const std::string& file, const std::vector<std::string>& overrides);
 
 CaseOutcome run_case(const CaseRequest& request);
 

@@ -1,10 +1,12 @@
 #include "apps/case/strength_reduction.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "core/io/atomic_file.hpp"
@@ -26,6 +28,7 @@ StrengthReductionSpec read_strength_reduction(const Config& root) {
   s.growth_limit = sr.number("growth_limit", 0.01, Range::positive());
   s.window = sr.number("window", 0.25, Range::open(0.0, 1.0));
   s.displacement_limit = sr.number("displacement_limit", 1e300, Range::positive());
+  const std::string wanted = sr.has("layer") ? sr.string("layer") : std::string();
   sr.done();
   bool found = false;
   std::vector<std::string> names;
@@ -36,7 +39,22 @@ StrengthReductionSpec read_strength_reduction(const Config& root) {
   if (!found)
     sr.fail("probe",
             "needs the name of a displacement probe of this case ('" + s.probe + "' is not one)");
-  const Config law = root.child("soil").child("law");
+  // The soil layer whose strength is reduced: the one the section names, or the case's only one.
+  std::vector<std::string> soils;
+  std::optional<Config> soil_cfg;  // (YAML nodes assign by value: no Config = Config here)
+  for (const auto& p : root.list("phases")) {
+    if (!p.has("model") || p.string("model") != "soil") continue;
+    const std::string name = p.has("name") ? p.string("name") : std::string("soil");
+    soils.push_back(name);
+    if (!soil_cfg && (wanted.empty() || name == wanted)) soil_cfg.emplace(p);
+  }
+  if (soils.empty()) sr.fail_here("strength reduction needs a soil layer (a phase of model soil)");
+  if (wanted.empty() && soils.size() > 1)
+    sr.fail_here("the case has several soil layers; name the one to reduce: layer: NAME");
+  if (!wanted.empty() && std::find(soils.begin(), soils.end(), wanted) == soils.end())
+    sr.fail("layer", "no soil layer named '" + wanted + "'");
+  s.layer = wanted.empty() ? soils.front() : wanted;
+  const Config law = soil_cfg->child("law");
   if (!law.has("friction_angle"))
     law.fail("friction_angle", "strength reduction needs a law with cohesion and friction_angle");
   s.cohesion = law.number("cohesion", 0.0, Range::non_negative());
@@ -81,8 +99,8 @@ CaseOutcome run_strength_reduction(const CaseRequest& rq, const Config& root) {
     const auto [c, phi] = reduced_strength(spec.cohesion, spec.friction_angle, factor);
     std::ostringstream tag, set_c, set_phi;
     tag << std::fixed << std::setprecision(2) << factor;
-    set_c << std::setprecision(17) << "soil.law.cohesion=" << c;
-    set_phi << std::setprecision(17) << "soil.law.friction_angle=" << phi;
+    set_c << std::setprecision(17) << "phases." << spec.layer << ".law.cohesion=" << c;
+    set_phi << std::setprecision(17) << "phases." << spec.layer << ".law.friction_angle=" << phi;
     CaseRequest one = rq;
     one.single_run = true;
     one.quiet = true;

@@ -18,6 +18,7 @@ struct StrengthReductionSpec {
   double displacement_limit = 1e300;  // m: failed beyond this displacement in any case
   double cohesion = 0.0;              // the law's c and phi at SRF = 1
   double friction_angle = 0.0;        // deg
+  std::string layer;                  // the soil phase whose law is reduced
 };
 
 // Reads and checks the case's strength_reduction section (and the law's c and phi).

@@ -20,7 +20,7 @@ int usage(int code) {
       "usage:\n"
       "  geosph run CASE.yaml [--out DIR] [--threads N] [--quiet] [--set KEY=VALUE ...]\n"
       "                       [--restart CHECKPOINT.h5]\n"
-      "  geosph check CASE.yaml [--set KEY=VALUE ...]\n"
+      "  geosph check CASE.yaml [--stages] [--set KEY=VALUE ...]\n"
       "  geosph models [--plugin LIBRARY.so ...]\n"
       "  geosph plot DIR [--field pressure|density|speed|NAME] [--frames last|all|K,...]\n");
   return code;
@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
     return usage(2);
   }
   geosph::CaseRequest rq;
+  bool stages = false;
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
     auto value = [&](const char* flag) -> std::string {
@@ -90,6 +91,8 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--restart") {
       rq.restart = value("--restart");
+    } else if (a == "--stages" && cmd == "check") {
+      stages = true;
     } else if (a == "--quiet") {
       rq.quiet = true;
     } else if (a == "--set") {
@@ -112,8 +115,12 @@ int main(int argc, char** argv) {
   }
   try {
     if (cmd == "check") {
-      geosph::check_case(rq.file, rq.overrides);
-      std::printf("%s: ok\n", rq.file.c_str());
+      const std::string list = geosph::check_case(rq.file, rq.overrides);
+      if (stages)
+        std::printf("%s: ok; the stages of one step, in run order:\n%s", rq.file.c_str(),
+                    list.c_str());
+      else
+        std::printf("%s: ok\n", rq.file.c_str());
       return 0;
     }
     const auto out = geosph::run_case(rq);

@@ -18,15 +18,17 @@ time:
 output:
   frame_interval: 0.05
   probe_interval: 0.01
-water:
-  density: 1000
-  eos: {model: tait, sound_speed: 88.6}
-  viscosity: {alpha: 0.02}
-  xsph: 0.001
-  density_diffusion: 0.1
-  initial_pressure: hydrostatic
-  blocks:
-    - {min: [0, 0], max: [1, 2]}
+phases:
+  - name: water
+    model: water
+    density: 1000
+    eos: {model: tait, sound_speed: 88.6}
+    viscosity: {alpha: 0.02}
+    xsph: 0.001
+    density_diffusion: 0.1
+    initial_pressure: hydrostatic
+    blocks:
+      - {min: [0, 0], max: [1, 2]}
 walls:
   - name: tank
     model: dummy

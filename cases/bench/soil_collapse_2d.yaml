@@ -17,15 +17,17 @@ time:
 output:
   frame_interval: 0.1
   probe_interval: 0.01
-soil:
-  density: 2650
-  law: {model: drucker_prager, young_modulus: 0.84e6, poisson_ratio: 0.3, cohesion: 0, friction_angle: 19.8}
-  viscosity: {alpha: 0.1, beta: 0}
-  artificial_stress: {epsilon: 0.5, exponent: 2.55}
-  initial_stress: {model: k0}
-  blocks:
-    - {min: [0, 0], max: [1, 0.5]}
+phases:
+  - name: soil
+    model: soil
+    density: 2650
+    law: {model: drucker_prager, young_modulus: 0.84e6, poisson_ratio: 0.3, cohesion: 0, friction_angle: 19.8}
+    viscosity: {alpha: 0.1, beta: 0}
+    artificial_stress: {epsilon: 0.5, exponent: 2.55}
+    initial_stress: {model: k0}
+    blocks:
+      - {min: [0, 0], max: [1, 0.5]}
 walls:
-  - {name: tank, holds: soil, slip: no_slip, layers: 3, box: {min: [0, 0], max: [2, 1], open: [top]}}
+  - {name: tank, holds: [soil], slip: no_slip, layers: 3, box: {min: [0, 0], max: [2, 1], open: [top]}}
 probes:
   - {name: runout, model: front, layer: soil, axis: x, origin: 0}

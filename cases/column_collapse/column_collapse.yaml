@@ -4,7 +4,7 @@
 # to Mohr-Coulomb, c = 0, phi = 19.8 deg, psi = 0, E = 0.84 MPa, nu = 0.3, rho = 2650 kg/m^3.
 # Scored on: the plateau kept at H0, the failure line near 45 + phi / 2 = 54.9 deg, and the
 # run-out D = (L_inf - L0) / L0 against the quasi-2D scaling laws (Lube et al. 2005: 1.2 a;
-# Lajeunesse et al. 2005: 1.8 a). Other aspect ratios: --set soil.blocks.0.max=[0.2,0.2] (a = 1).
+# Lajeunesse et al. 2005: 1.8 a). Other aspect ratios: --set phases.soil.blocks.0.max=[0.2,0.2] (a = 1).
 name: column_collapse
 dimension: 2
 description: granular column collapse, a = 0.5, Bui et al. 2008
@@ -23,19 +23,21 @@ domain:
 output:
   frame_interval: 0.05
   probe_interval: 0.005
-soil:
-  density: 2650
-  law: {model: drucker_prager, young_modulus: 0.84e6, poisson_ratio: 0.3, cohesion: 0, friction_angle: 19.8,
-        dilatancy_angle: 0}
-  viscosity: {alpha: 0.1, beta: 0}
-  artificial_stress: {epsilon: 0.5, exponent: 2.55}
-  initial_stress: {model: k0}
-  blocks:
-    - {min: [0, 0], max: [0.2, 0.1]}
+phases:
+  - name: soil
+    model: soil
+    density: 2650
+    law: {model: drucker_prager, young_modulus: 0.84e6, poisson_ratio: 0.3, cohesion: 0, friction_angle: 19.8,
+          dilatancy_angle: 0}
+    viscosity: {alpha: 0.1, beta: 0}
+    artificial_stress: {epsilon: 0.5, exponent: 2.55}
+    initial_stress: {model: k0}
+    blocks:
+      - {min: [0, 0], max: [0.2, 0.1]}
 walls:
   # 0.01 m thick: at least the kernel support 2h at dx <= 0.0038.
-  - {name: base, holds: soil, slip: no_slip, block: {min: [-0.01, -0.01], max: [1.2, 0.0], normal: [0, 1]}}
-  - {name: back, holds: soil, slip: free_slip, block: {min: [-0.01, 0.0], max: [0.0, 0.5], normal: [1, 0]}}
+  - {name: base, holds: [soil], slip: no_slip, block: {min: [-0.01, -0.01], max: [1.2, 0.0], normal: [0, 1]}}
+  - {name: back, holds: [soil], slip: free_slip, block: {min: [-0.01, 0.0], max: [0.0, 0.5], normal: [1, 0]}}
 probes:
   - {name: runout, model: front, layer: soil, axis: x, origin: 0}
   - {name: plateau, model: surface_height, layer: soil, at: [0.01], band: 0.02}

@@ -19,15 +19,17 @@ domain:
 output:
   frame_interval: 0.05
   probe_interval: 0.005
-water:
-  density: 1000
-  eos: {model: tait, sound_speed: 40}   # about 10 x the Ritter front speed 2 sqrt(g a)
-  viscosity: {alpha: 0.02}
-  xsph: 0.001
-  density_diffusion: 0.1
-  initial_pressure: hydrostatic
-  blocks:
-    - {min: [0, 0], max: [0.5, 1.0]}
+phases:
+  - name: water
+    model: water
+    density: 1000
+    eos: {model: tait, sound_speed: 40}   # about 10 x the Ritter front speed 2 sqrt(g a)
+    viscosity: {alpha: 0.02}
+    xsph: 0.001
+    density_diffusion: 0.1
+    initial_pressure: hydrostatic
+    blocks:
+      - {min: [0, 0], max: [0.5, 1.0]}
 walls:
   - name: tank
     model: dummy

@@ -17,15 +17,17 @@ domain:
 output:
   frame_interval: 0.5
   probe_interval: 0.05
-water:
-  density: 1000
-  eos: {model: tait, sound_speed: 35.0}   # > 10 sqrt(g H): density varies < 1 %
-  viscosity: {alpha: 0.02}
-  xsph: 0.001
-  density_diffusion: 0.1
-  initial_pressure: hydrostatic
-  blocks:
-    - {min: [0, 0], max: [1, 1]}
+phases:
+  - name: water
+    model: water
+    density: 1000
+    eos: {model: tait, sound_speed: 35.0}   # > 10 sqrt(g H): density varies < 1 %
+    viscosity: {alpha: 0.02}
+    xsph: 0.001
+    density_diffusion: 0.1
+    initial_pressure: hydrostatic
+    blocks:
+      - {min: [0, 0], max: [1, 1]}
 walls:
   - name: tank
     model: dummy

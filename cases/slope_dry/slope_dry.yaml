@@ -22,21 +22,23 @@ domain:
 output:
   frame_interval: 1.0
   probe_interval: 0.05
-soil:
-  density: 2038.7  # gamma / g = 20 kN/m^3 / 9.81 m/s^2
-  law: {model: drucker_prager, young_modulus: 1.0e8, poisson_ratio: 0.3, cohesion: 10.0e3, friction_angle: 20,
-        dilatancy_angle: 0}
-  viscosity: {alpha: 0.1, beta: 0}
-  artificial_stress: {epsilon: 0.5, exponent: 2.55}
-  damping: {coefficient: 0.02, until: 1.0e6}  # quasi-static: damped all through
-  initial_stress: {model: k0}
-  blocks:
-    # toe at x = 0, crest from x = 20 to the back at x = 35
-    - {min: [0, 0], max: [35, 10], surface: [[0, 0], [20, 10], [35, 10]]}
+phases:
+  - name: soil
+    model: soil
+    density: 2038.7  # gamma / g = 20 kN/m^3 / 9.81 m/s^2
+    law: {model: drucker_prager, young_modulus: 1.0e8, poisson_ratio: 0.3, cohesion: 10.0e3, friction_angle: 20,
+          dilatancy_angle: 0}
+    viscosity: {alpha: 0.1, beta: 0}
+    artificial_stress: {epsilon: 0.5, exponent: 2.55}
+    damping: {coefficient: 0.02, until: 1.0e6}  # quasi-static: damped all through
+    initial_stress: {model: k0}
+    blocks:
+      # toe at x = 0, crest from x = 20 to the back at x = 35
+      - {min: [0, 0], max: [35, 10], surface: [[0, 0], [20, 10], [35, 10]]}
 walls:
   # 3 m thick: at least the kernel support 2h for dx <= 1.15 m.
-  - {name: base, holds: soil, slip: no_slip, block: {min: [-12, -3], max: [38, 0], normal: [0, 1]}}
-  - {name: back, holds: soil, slip: free_slip, block: {min: [35, 0], max: [38, 12], normal: [-1, 0]}}
+  - {name: base, holds: [soil], slip: no_slip, block: {min: [-12, -3], max: [38, 0], normal: [0, 1]}}
+  - {name: back, holds: [soil], slip: free_slip, block: {min: [35, 0], max: [38, 12], normal: [-1, 0]}}
 probes:
   - {name: crest_displacement, model: displacement, layer: soil, at: [20, 10]}
   - {name: toe_displacement, model: displacement, layer: soil, at: [0.5, 0.5]}

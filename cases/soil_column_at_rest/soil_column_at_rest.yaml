@@ -21,19 +21,21 @@ domain:
 output:
   frame_interval: 0.05
   probe_interval: 0.005
-soil:
-  density: 2100
-  law: {model: drucker_prager, young_modulus: 15.0e6, poisson_ratio: 0.366, cohesion: 0, friction_angle: 25}
-  viscosity: {alpha: 0.1, beta: 0}
-  artificial_stress: {epsilon: 0.5, exponent: 2.55}
-  initial_stress: {model: k0}
-  blocks:
-    - {min: [0, 0], max: [0.2, 1.0]}
+phases:
+  - name: soil
+    model: soil
+    density: 2100
+    law: {model: drucker_prager, young_modulus: 15.0e6, poisson_ratio: 0.366, cohesion: 0, friction_angle: 25}
+    viscosity: {alpha: 0.1, beta: 0}
+    artificial_stress: {epsilon: 0.5, exponent: 2.55}
+    initial_stress: {model: k0}
+    blocks:
+      - {min: [0, 0], max: [0.2, 1.0]}
 walls:
   # Walls 0.1 m thick (at least 2h at every dx used): a fixed base under the sides too, free-slip sides.
-  - {name: base, holds: soil, slip: no_slip, block: {min: [-0.1, -0.1], max: [0.3, 0.0], normal: [0, 1]}}
-  - {name: left, holds: soil, slip: free_slip, block: {min: [-0.1, 0.0], max: [0.0, 1.2], normal: [1, 0]}}
-  - {name: right, holds: soil, slip: free_slip, block: {min: [0.2, 0.0], max: [0.3, 1.2], normal: [-1, 0]}}
+  - {name: base, holds: [soil], slip: no_slip, block: {min: [-0.1, -0.1], max: [0.3, 0.0], normal: [0, 1]}}
+  - {name: left, holds: [soil], slip: free_slip, block: {min: [-0.1, 0.0], max: [0.0, 1.2], normal: [1, 0]}}
+  - {name: right, holds: [soil], slip: free_slip, block: {min: [0.2, 0.0], max: [0.3, 1.2], normal: [-1, 0]}}
 probes:
   - {name: sigma_v_error, model: geostatic_error, layer: soil, surface: 1.0, density: 2100, k0: 0.5773, component: vertical}
   - {name: sigma_h_error, model: geostatic_error, layer: soil, surface: 1.0, density: 2100, k0: 0.5773, component: horizontal}

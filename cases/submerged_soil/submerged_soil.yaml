@@ -21,27 +21,32 @@ domain:
 output:
   frame_interval: 0.1
   probe_interval: 0.01
-water:
-  density: 1000
-  eos: {model: tait, sound_speed: 60}
-  viscosity: {alpha: 0.02}
-  blocks:
-    - {min: [0, 0], max: [0.2, 1.0]}
-soil:
-  grain_density: 2650
-  porosity: 0.3
-  law: {model: drucker_prager, young_modulus: 10.0e6, poisson_ratio: 0.3, cohesion: 0, friction_angle: 30}
-  viscosity: {alpha: 0.1, beta: 0}
-  initial_stress: {model: k0, water_table: 1.0}
-  blocks:
-    - {min: [0, 0], max: [0.2, 0.6]}
+phases:
+  - name: water
+    model: water
+    density: 1000
+    eos: {model: tait, sound_speed: 60}
+    viscosity: {alpha: 0.02}
+    blocks:
+      - {min: [0, 0], max: [0.2, 1.0]}
+  - name: soil
+    model: soil
+    grain_density: 2650
+    porosity: 0.3
+    law: {model: drucker_prager, young_modulus: 10.0e6, poisson_ratio: 0.3, cohesion: 0, friction_angle: 30}
+    viscosity: {alpha: 0.1, beta: 0}
+    initial_stress: {model: k0, water_table: 1.0}
+    blocks:
+      - {min: [0, 0], max: [0.2, 0.6]}
 couplings:
-  seepage: {model: darcy, hydraulic_conductivity: 1.0e-3}
+  - model: seepage
+    between: [soil, water]
+    law: {model: darcy, hydraulic_conductivity: 1.0e-3}
 walls:
   # 0.12 m thick (at least 2h at every dx used); each holds the soil and the water.
-  - {name: base, holds: soil_and_water, slip: no_slip, block: {min: [-0.12, -0.12], max: [0.32, 0.0], normal: [0, 1]}}
-  - {name: left, holds: soil_and_water, slip: free_slip, block: {min: [-0.12, 0.0], max: [0.0, 1.2], normal: [1, 0]}}
-  - {name: right, holds: soil_and_water, slip: free_slip, block: {min: [0.2, 0.0], max: [0.32, 1.2], normal: [-1, 0]}}
+  - {name: base, holds: [water, soil], slip: no_slip, block: {min: [-0.12, -0.12], max: [0.32, 0.0], normal: [0, 1]}}
+  - {name: left, holds: [water, soil], slip: free_slip, block: {min: [-0.12, 0.0], max: [0.0, 1.2], normal: [1, 0]}}
+  - {name: right, holds: [water, soil], slip: free_slip, block: {min: [0.2, 0.0], max: [0.32, 1.2], normal: [-1, 0]}}
 probes:
   - {name: pore_pressure_error, model: hydrostatic_error, layer: water, surface: 1.0, density: 1000}
   - {name: sigma_v_error, model: geostatic_error, layer: soil, surface: 0.6, density: 1155, k0: 0.4286, component: vertical}

@@ -20,24 +20,29 @@ domain:
 output:
   frame_interval: 0.1
   probe_interval: 0.01
-water:
-  density: 1000
-  eos: {model: tait, sound_speed: 60}
-  viscosity: {alpha: 0.02}
-  blocks:
-    - {min: [0, 0, 0], max: [0.3, 0.3, 0.45]}
-soil:
-  grain_density: 2650
-  porosity: 0.3
-  law: {model: drucker_prager, young_modulus: 10.0e6, poisson_ratio: 0.3, cohesion: 0, friction_angle: 30}
-  viscosity: {alpha: 0.1, beta: 0}
-  initial_stress: {model: k0, water_table: 0.45}
-  blocks:
-    - {min: [0, 0, 0], max: [0.3, 0.3, 0.3]}
+phases:
+  - name: water
+    model: water
+    density: 1000
+    eos: {model: tait, sound_speed: 60}
+    viscosity: {alpha: 0.02}
+    blocks:
+      - {min: [0, 0, 0], max: [0.3, 0.3, 0.45]}
+  - name: soil
+    model: soil
+    grain_density: 2650
+    porosity: 0.3
+    law: {model: drucker_prager, young_modulus: 10.0e6, poisson_ratio: 0.3, cohesion: 0, friction_angle: 30}
+    viscosity: {alpha: 0.1, beta: 0}
+    initial_stress: {model: k0, water_table: 0.45}
+    blocks:
+      - {min: [0, 0, 0], max: [0.3, 0.3, 0.3]}
 couplings:
-  seepage: {model: darcy, hydraulic_conductivity: 1.0e-3}
+  - model: seepage
+    between: [soil, water]
+    law: {model: darcy, hydraulic_conductivity: 1.0e-3}
 walls:
-  - {name: tank, holds: soil_and_water, slip: no_slip, layers: 3, box: {min: [0, 0, 0], max: [0.3, 0.3, 0.6], open: [top]}}
+  - {name: tank, holds: [water, soil], slip: no_slip, layers: 3, box: {min: [0, 0, 0], max: [0.3, 0.3, 0.6], open: [top]}}
 probes:
   - {name: pore_pressure_error, model: hydrostatic_error, layer: water, surface: 0.45, density: 1000}
   - {name: sigma_v_error, model: geostatic_error, layer: soil, surface: 0.3, density: 1155, k0: 0.4286, component: vertical}

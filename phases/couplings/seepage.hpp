@@ -49,28 +49,54 @@ class SeepageCoupling final : public Component<D> {
 
   void declare_fields(ParticleSet<D>& soil) const { soil.add_scalar(kPorePressure); }
 
+  std::vector<Stage<D>> stages(const World<D>& w) override {
+    const std::string soil = w.layers[soil_].name(), water = w.layers[water_].name();
+    std::vector<std::string> at_soil{soil}, at_water{water};
+    std::vector<std::string> soil_fields = fields_of(soil, {"x", "v", "m", "rho"});
+    for (std::size_t k : walls_) {
+      at_soil.push_back(w.layers[k].name());
+      for (const auto& f : fields_of(w.layers[k].name(), {"x", "m", "rho"})) soil_fields.push_back(f);
+    }
+    std::vector<std::string> water_fields = fields_of(water, {"x", "v", "m", "rho", "p"});
+    for (std::size_t k : water_walls_) {
+      at_water.push_back(w.layers[k].name());
+      for (const auto& f : fields_of(w.layers[k].name(), {"x", "m", "rho", "p"}))
+        water_fields.push_back(f);
+    }
+    return {{"seepage: porosity and drag at the water", water, at_soil, soil_fields,
+             fields_of(water, {"x"}), {water + "." + kPorosity, "seepage.water_drag"},
+             [this](World<D>& world) { water_side(world); }},
+            {"seepage: pore pressure, buoyancy and drag at the soil", soil, at_water,
+             water_fields, fields_of(soil, {"x", "rho"}),
+             {soil + "." + kPorePressure, soil + ".a", "seepage.soil_drag"},
+             [this](World<D>& world) { soil_side(world); }}};
+  }
+
+  // The water, built at its intrinsic density, takes its partial density n rho_w from the
+  // porosity of the initial configuration.
+  void start(World<D>& w) override {
+    water_side(w);
+    auto& Wt = w.layers[water_];
+    const auto& n = Wt.scalar(kPorosity);
+    for (std::size_t i = 0; i < Wt.size(); ++i) {
+      Wt.rho[i] *= n[i];
+      Wt.m[i] *= n[i];
+    }
+  }
+
   // The porosity of the water particles, before the water's pressure is computed from it, and
-  // in the same water <- soil loop the water's drag. On the first step the water, built at its
-  // intrinsic density, takes its partial density n rho_w.
-  void prepare(World<D>& w) override {
+  // in the same water <- soil loop the water's drag.
+  void water_side(World<D>& w) {
     auto& Wt = w.layers[water_];
     water_drag_.resize(Wt.owned());
     std::vector<Source<D>> src{{soil_, &w.layers[soil_], 0}};
     for (std::size_t k : walls_) src.push_back({k, &w.layers[k], 1});
     WaterSide in{Wt.scalar(kPorosity), water_drag_, p_.grain_density, gamma_over_k()};
     run_interaction<D>(w.neighbours, water_, Wt, src, w.kernel, in);
-    if (!partial_) {
-      const auto& n = Wt.scalar(kPorosity);
-      for (std::size_t i = 0; i < Wt.size(); ++i) {
-        Wt.rho[i] *= n[i];
-        Wt.m[i] *= n[i];
-      }
-      partial_ = true;
-    }
   }
 
-  // Buoyancy on the soil, and the soil's drag (after the water's prepare: it needs p_w).
-  void interact(World<D>& w) override {
+  // Buoyancy on the soil, and the soil's drag (after the water's pressure: it needs p_w).
+  void soil_side(World<D>& w) {
     auto& S = w.layers[soil_];
     auto& Wt = w.layers[water_];
     soil_drag_.resize(S.owned());
@@ -88,16 +114,12 @@ class SeepageCoupling final : public Component<D> {
     relax(w.layers[water_], water_drag_, w.euler_step, s);
   }
 
-  // Whether the water already carries its partial density, and the drag of the coming step (a
-  // rate like the acceleration: a restart continues from it).
+  // The drag of the coming step (a rate like the acceleration: a restart continues from it).
   void save_state(StateMap& m) const override {
-    m["seepage.partial"] = {partial_ ? 1.0 : 0.0};
     m["seepage.soil_drag"] = flatten(soil_drag_);
     m["seepage.water_drag"] = flatten(water_drag_);
   }
   void load_state(const StateMap& m) override {
-    const auto it = m.find("seepage.partial");
-    partial_ = it != m.end() && !it->second.empty() && it->second[0] > 0.5;
     soil_drag_ = unflatten(m, "seepage.soil_drag");
     water_drag_ = unflatten(m, "seepage.water_drag");
   }
@@ -241,7 +263,6 @@ class SeepageCoupling final : public Component<D> {
   std::size_t soil_, water_;
   std::vector<std::size_t> walls_, water_walls_;
   SeepageParameters p_;
-  bool partial_ = false;
   std::vector<Drag> soil_drag_, water_drag_;  // prepare / interact -> before_drift scratch
 };
 

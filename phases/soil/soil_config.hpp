@@ -8,18 +8,11 @@
 
 namespace geosph {
 
-struct SoilSetup {
-  double density = 2000.0;     // the particles' density: dry bulk = (1 - n) rho_s
-  double grain_density = 0.0;  // rho_s, where the case gives a porosity (else 0)
-  bool k0_initial = false;
-  double k0 = 0.5;
-  double water_table = -1e300;  // m; below it the initial effective stress takes buoyancy
-};
-
 template <int D>
-std::unique_ptr<SoilPhase<D>> make_soil_phase(const Config& c, std::size_t layer,
-                                              const SoilModelRegistry& laws, SoilSetup& setup) {
+std::unique_ptr<SoilPhase<D>> make_soil_phase(const Config& c, World<D>& w, std::size_t layer,
+                                              const SoilModelRegistry& laws) {
   SoilParameters p;
+  SoilSetup setup;
   if (c.has("porosity")) {
     // A skeleton in pore water: the particles carry the partial density (1 - n) rho_s.
     if (c.has("density"))
@@ -66,7 +59,9 @@ std::unique_ptr<SoilPhase<D>> make_soil_phase(const Config& c, std::size_t layer
     setup.water_table = init.number("water_table");
   }
   init.done();
-  return std::make_unique<SoilPhase<D>>(layer, std::move(law), p);
+  auto phase = std::make_unique<SoilPhase<D>>(layer, std::move(law), p, setup);
+  phase->declare_fields(w.layers[layer]);
+  return phase;
 }
 
 }  // namespace geosph

@@ -19,6 +19,7 @@
 #include "constitutive/soil/soil_model.hpp"
 #include "core/pair_loop.hpp"
 #include "core/parallel.hpp"
+#include "core/phase.hpp"
 #include "core/simulation.hpp"
 #include "core/solid_layer.hpp"
 #include "core/stability.hpp"
@@ -36,13 +37,27 @@ struct SoilParameters {
   double young_modulus = 1e7;                // for the sound speed of the viscosity and damping
 };
 
+// The soil's start: its particles' density and the geostatic stress.
+struct SoilSetup {
+  double density = 2000.0;     // the particles' density: dry bulk = (1 - n) rho_s
+  double grain_density = 0.0;  // rho_s, where the case gives a porosity (else 0)
+  bool k0_initial = false;
+  double k0 = 0.5;
+  double water_table = -1e300;        // m; below it the initial effective stress takes buoyancy
+  double pore_fluid_density = 1000.0;  // of the water that buoys it (a coupling sets it)
+};
+
 template <int D>
-class SoilPhase final : public Component<D>, public SolidLayer {
+class SoilPhase final : public Phase<D>, public SolidLayer {
  public:
   using MatD = Eigen::Matrix<double, D, D>;
 
-  SoilPhase(std::size_t layer, std::unique_ptr<SoilModel> law, SoilParameters p)
-      : layer_(layer), law_(std::move(law)), p_(p), state_names_(law_->state_variables()) {
+  SoilPhase(std::size_t layer, std::unique_ptr<SoilModel> law, SoilParameters p, SoilSetup setup)
+      : layer_(layer),
+        law_(std::move(law)),
+        p_(p),
+        setup_(setup),
+        state_names_(law_->state_variables()) {
     if (state_names_.size() > kMaxState)
       throw std::invalid_argument("a soil law may declare at most " + std::to_string(kMaxState) +
                                   " state variables; this one declares " +
@@ -55,6 +70,32 @@ class SoilPhase final : public Component<D>, public SolidLayer {
     walls_.push_back({layer, free_slip});
   }
   const SoilModel& law() const { return *law_; }
+  SolidLayer* solid() override { return this; }
+  double wall_density() const override { return setup_.density; }
+  double grain_density() const { return setup_.grain_density; }
+  void set_pore_fluid_density(double rho) { setup_.pore_fluid_density = rho; }
+
+  // At the block's velocity and the dry bulk (or partial) density; geostatic when asked:
+  // sigma_v = -rho g (H - z), sigma_h = K0 sigma_v (plane strain: zz too), the effective stress
+  // below a water table lighter by the buoyancy (1 - n) rho_w g.
+  void place(World<D>& w, const std::vector<PlacedParticle<D>>& particles) override {
+    auto& L = w.layers[layer_];
+    L.reserve(L.size() + particles.size());
+    const double g_abs = w.gravity.norm();
+    for (const auto& pt : particles) {
+      L.push_back(pt.x, pt.v, setup_.density * std::pow(w.dx, D), setup_.density);
+      if (!setup_.k0_initial) continue;
+      const double z = pt.x[D - 1], top = pt.top;
+      double sv = -setup_.density * g_abs * (top - z);
+      if (setup_.grain_density > 0.0)
+        sv += setup_.density / setup_.grain_density * setup_.pore_fluid_density * g_abs *
+              std::max(0.0, std::min(top, setup_.water_table) - z);
+      Mat3 s = Mat3::Identity() * setup_.k0 * sv;
+      s(D - 1, D - 1) = sv;
+      L.tensor("stress").back() = s;
+      L.tensor("stress_previous").back() = s;
+    }
+  }
 
   // Declares the fields this layer carries: stress, its previous step (Verlet), displacement,
   // and the law's state variables.
@@ -65,7 +106,30 @@ class SoilPhase final : public Component<D>, public SolidLayer {
     for (const auto& s : state_names_) L.add_scalar(s);
   }
 
-  void prepare(World<D>& w) override {
+  std::vector<Stage<D>> stages(const World<D>& w) override {
+    const std::string me = w.layers[layer_].name();
+    std::vector<Stage<D>> out;
+    out.push_back({"soil mean pressure and artificial stress", me, {}, {},
+                   fields_of(me, {"stress", "rho"}), fields_of(me, {"p", "artificial_stress"}),
+                   [this](World<D>& world) { pressure(world); }});
+    std::vector<std::string> sources{me};
+    std::vector<std::string> at_neighbours =
+        fields_of(me, {"x", "v", "m", "rho", "stress", "artificial_stress"});
+    for (const auto& wall : walls_) {
+      const std::string name = w.layers[wall.layer].name();
+      sources.push_back(name);
+      for (const auto& f : fields_of(name, {"x", "v", "m", "rho", "stress"}))
+        at_neighbours.push_back(f);
+      if (wall.free_slip) at_neighbours.push_back(name + ".normal");
+    }
+    out.push_back({"soil rates: continuity, momentum, velocity gradient", me, sources,
+                   at_neighbours, fields_of(me, {"stress", "artificial_stress"}),
+                   fields_of(me, {"a", "drho", "velocity_gradient"}),
+                   [this](World<D>& world) { rates(world); }});
+    return out;
+  }
+
+  void pressure(World<D>& w) {
     auto& L = w.layers[layer_];
     auto& sigma = L.tensor("stress");
     const long n = static_cast<long>(L.size());
@@ -74,7 +138,7 @@ class SoilPhase final : public Component<D>, public SolidLayer {
     if (p_.artificial_stress > 0.0) artificial_stress(L);
   }
 
-  void interact(World<D>& w) override;
+  void rates(World<D>& w);
 
   // The stress advances over the coming step like the density, in the same Verlet sequence:
   // sigma_{n+1} = sigma_{n-1} + 2 dt rate_n (Euler on reset steps), then the law's correction.
@@ -228,6 +292,7 @@ class SoilPhase final : public Component<D>, public SolidLayer {
   std::size_t layer_;
   std::unique_ptr<SoilModel> law_;
   SoilParameters p_;
+  SoilSetup setup_;
   std::vector<std::string> state_names_;
   std::vector<Wall> walls_;
   // Step scratch, reused: the velocity gradient (interact -> before_drift), the artificial
@@ -300,7 +365,7 @@ struct SoilRates {
 };
 
 template <int D>
-void SoilPhase<D>::interact(World<D>& w) {
+void SoilPhase<D>::rates(World<D>& w) {
   auto& L = w.layers[layer_];
   std::vector<Source<D>> sources{{layer_, &L, 0}};
   std::vector<typename SoilRates<D>::SourceFields> fields{{&L.tensor("stress"), nullptr, true}};

@@ -8,7 +8,7 @@
 namespace geosph {
 
 template <int D>
-std::unique_ptr<WaterPhase<D>> make_water_phase(const Config& c, std::size_t layer,
+std::unique_ptr<WaterPhase<D>> make_water_phase(const Config& c, World<D>& w, std::size_t layer,
                                                 const EosRegistry& eos_registry) {
   const double rho0 = c.number("density", 1000.0, Range::positive());
   const Config eos_cfg = c.child("eos");
@@ -28,7 +28,11 @@ std::unique_ptr<WaterPhase<D>> make_water_phase(const Config& c, std::size_t lay
   p.xsph = c.number("xsph", 0.001, Range::closed(0.0, 1.0));
   p.density_diffusion = c.number("density_diffusion", 0.1, Range::closed(0.0, 1.0));
   p.wall_no_slip = c.choice("wall_slip", "no_slip", {"no_slip", "free_slip"}) == "no_slip";
-  return std::make_unique<WaterPhase<D>>(layer, std::move(eos), p);
+  p.hydrostatic_start =
+      c.choice("initial_pressure", "hydrostatic", {"hydrostatic", "none"}) == "hydrostatic";
+  auto phase = std::make_unique<WaterPhase<D>>(layer, std::move(eos), p);
+  phase->declare_fields(w.layers[layer]);
+  return phase;
 }
 
 }  // namespace geosph

@@ -18,6 +18,7 @@
 #include "core/fluid_layer.hpp"
 #include "core/pair_loop.hpp"
 #include "core/parallel.hpp"
+#include "core/phase.hpp"
 #include "core/simulation.hpp"
 #include "core/stability.hpp"
 #include "core/world.hpp"
@@ -30,13 +31,14 @@ struct WaterParameters {
   double xsph = 0.001;             // XSPH epsilon (seed paper)
   double density_diffusion = 0.0;  // delta-SPH coefficient; 0 = off
   bool wall_no_slip = true;        // artificial viscosity acts against dummy walls too
+  bool hydrostatic_start = true;   // initial density from the hydrostatic pressure below the top
 };
 
 // A source layer of the water momentum sum, by kind.
 enum class WaterSource : int { water = 0, dummy_wall = 1, repulsive_wall = 2 };
 
 template <int D>
-class WaterPhase final : public Component<D>, public FluidLayer {
+class WaterPhase final : public Phase<D>, public FluidLayer {
  public:
   WaterPhase(std::size_t layer, std::unique_ptr<EquationOfState> eos, WaterParameters params)
       : layer_(layer), eos_(std::move(eos)), params_(params) {}
@@ -48,6 +50,24 @@ class WaterPhase final : public Component<D>, public FluidLayer {
   void add_dummy_wall(std::size_t layer) override { dummy_walls_.push_back(layer); }
   const std::vector<std::size_t>& dummy_walls() const { return dummy_walls_; }
   void add_repulsive_wall(const RepulsiveWall& w) override { repulsive_.push_back(w); }
+  FluidLayer* fluid() override { return this; }
+  double wall_density() const override { return eos_->reference_density(); }
+  bool porous() const { return porous_; }
+
+  // At rest or at the block's velocity; the density in hydrostatic balance below the block's top
+  // when asked, the mass of a lattice cell at that density.
+  void place(World<D>& w, const std::vector<PlacedParticle<D>>& particles) override {
+    auto& L = w.layers[layer_];
+    L.reserve(L.size() + particles.size());
+    const double rho0 = eos_->reference_density();
+    const double mass = rho0 * std::pow(w.dx, D);
+    const double g_abs = w.gravity.norm();
+    for (const auto& pt : particles) {
+      double rho = rho0;
+      if (params_.hydrostatic_start) rho = eos_->density(rho0 * g_abs * (pt.top - pt.x[D - 1]));
+      L.push_back(pt.x, pt.v, mass * rho / rho0, rho);
+    }
+  }
 
   // The water layer carries the XSPH velocity correction (the drift adds it).
   void declare_fields(ParticleSet<D>& L) const { L.add_vector(kXsphVelocity); }
@@ -58,7 +78,32 @@ class WaterPhase final : public Component<D>, public FluidLayer {
     L.add_scalar(kPorosity, 1.0);
   }
 
-  void prepare(World<D>& w) override {
+  std::vector<Stage<D>> stages(const World<D>& w) override {
+    const std::string me = w.layers[layer_].name();
+    std::vector<std::string> own{"rho"};
+    if (porous_) own.push_back(kPorosity);
+    std::vector<Stage<D>> out;
+    out.push_back({"water pressure from the equation of state", me, {}, {}, fields_of(me, own),
+                   fields_of(me, {"p"}), [this](World<D>& world) { pressure(world); }});
+    std::vector<std::string> sources{me};
+    std::vector<std::string> at_neighbours = fields_of(me, {"x", "v", "m", "rho", "p"});
+    if (porous_) at_neighbours.push_back(me + "." + kPorosity);
+    for (std::size_t k : dummy_walls_) {
+      const std::string wall = w.layers[k].name();
+      sources.push_back(wall);
+      for (const auto& f : fields_of(wall, {"x", "v", "m", "rho", "p"})) at_neighbours.push_back(f);
+    }
+    for (const auto& r : repulsive_) {
+      sources.push_back(w.layers[r.layer].name());
+      at_neighbours.push_back(w.layers[r.layer].name() + ".x");
+    }
+    out.push_back({"water rates: continuity, momentum, XSPH", me, sources, at_neighbours,
+                   fields_of(me, own), fields_of(me, {"a", "drho", kXsphVelocity}),
+                   [this](World<D>& world) { rates(world); }});
+    return out;
+  }
+
+  void pressure(World<D>& w) {
     auto& L = w.layers[layer_];
     const std::vector<double>* rho = &L.rho;
     if (porous_) {
@@ -73,7 +118,7 @@ class WaterPhase final : public Component<D>, public FluidLayer {
     check_density(w, L, *rho);
   }
 
-  void interact(World<D>& w) override;
+  void rates(World<D>& w);
 
   double max_dt(const World<D>& w) const override {
     const auto& L = w.layers[layer_];
@@ -213,7 +258,7 @@ struct WaterRates {
 };
 
 template <int D>
-void WaterPhase<D>::interact(World<D>& w) {
+void WaterPhase<D>::rates(World<D>& w) {
   auto& L = w.layers[layer_];
   std::vector<Source<D>> sources{{layer_, &L, static_cast<int>(WaterSource::water)}};
   for (std::size_t k : dummy_walls_)

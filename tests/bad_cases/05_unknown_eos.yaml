@@ -1,10 +1,12 @@
-# expect: key 'water.eos.model': unknown equation of state 'tiat' (did you mean 'tait'?); valid: linear, tait
+# expect: key 'phases.0.eos.model': unknown equation of state 'tiat' (did you mean 'tait'?); valid: linear, tait
 name: bad
 particles: {dx: 0.05}
 time: {end: 0.1}
-water:
-  eos: {model: tiat, sound_speed: 20}
-  blocks:
-    - {min: [0, 0], max: [0.5, 0.5]}
+phases:
+  - name: water
+    model: water
+    eos: {model: tiat, sound_speed: 20}
+    blocks:
+      - {min: [0, 0], max: [0.5, 0.5]}
 walls:
   - {name: tank, model: dummy, layers: 3, box: {min: [0, 0], max: [1, 1], open: [top]}}

@@ -1,10 +1,12 @@
-# expect: key 'water.eos.sound_speed': is required
+# expect: key 'phases.0.eos.sound_speed': is required (expected a number in (0, 1e+06]) (equation of state 'tait')
 name: bad
 particles: {dx: 0.05}
 time: {end: 0.1}
-water:
-  eos: {model: tait}
-  blocks:
-    - {min: [0, 0], max: [0.5, 0.5]}
+phases:
+  - name: water
+    model: water
+    eos: {model: tait}
+    blocks:
+      - {min: [0, 0], max: [0.5, 0.5]}
 walls:
   - {name: tank, model: dummy, layers: 3, box: {min: [0, 0], max: [1, 1], open: [top]}}

@@ -1,10 +1,12 @@
-# expect: unknown key 'water.eos.gama' (did you mean 'water.eos.gamma'?) (equation of state 'tait')
+# expect: unknown key 'phases.0.eos.gama' (did you mean 'phases.0.eos.gamma'?) (equation of state 'tait')
 name: bad
 particles: {dx: 0.05}
 time: {end: 0.1}
-water:
-  eos: {model: tait, sound_speed: 20, gama: 7}
-  blocks:
-    - {min: [0, 0], max: [0.5, 0.5]}
+phases:
+  - name: water
+    model: water
+    eos: {model: tait, sound_speed: 20, gama: 7}
+    blocks:
+      - {min: [0, 0], max: [0.5, 0.5]}
 walls:
   - {name: tank, model: dummy, layers: 3, box: {min: [0, 0], max: [1, 1], open: [top]}}

@@ -1,10 +1,12 @@
-# expect: key 'water.blocks.0.max': item 1 is not a number ('high')
+# expect: key 'phases.0.blocks.0.max': item 1 is not a number ('high')
 name: bad
 particles: {dx: 0.05}
 time: {end: 0.1}
-water:
-  eos: {model: tait, sound_speed: 20}
-  blocks:
-    - {min: [0, 0], max: [0.5, high]}
+phases:
+  - name: water
+    model: water
+    eos: {model: tait, sound_speed: 20}
+    blocks:
+      - {min: [0, 0], max: [0.5, high]}
 walls:
   - {name: tank, model: dummy, layers: 3, box: {min: [0, 0], max: [1, 1], open: [top]}}

@@ -1,15 +1,20 @@
-# expect: key 'couplings.seepage': a seepage coupling needs soil.porosity and soil.grain_density
+# expect: key 'couplings.0.between': a seepage coupling needs the porosity and grain_density of layer 'soil'
 name: bad
 particles: {dx: 0.05}
 time: {end: 0.1}
-water:
-  eos: {model: tait, sound_speed: 20}
-  blocks:
-    - {min: [0, 0], max: [0.5, 0.5]}
-soil:
-  density: 1800
-  law: {model: linear_elastic, young_modulus: 1.0e6, poisson_ratio: 0.3}
-  blocks:
-    - {min: [0, 0], max: [0.5, 0.25]}
+phases:
+  - name: water
+    model: water
+    eos: {model: tait, sound_speed: 20}
+    blocks:
+      - {min: [0, 0], max: [0.5, 0.5]}
+  - name: soil
+    model: soil
+    density: 1800
+    law: {model: linear_elastic, young_modulus: 1.0e6, poisson_ratio: 0.3}
+    blocks:
+      - {min: [0, 0], max: [0.5, 0.25]}
 couplings:
-  seepage: {model: darcy, hydraulic_conductivity: 1.0e-3}
+  - model: seepage
+    between: [soil, water]
+    law: {model: darcy, hydraulic_conductivity: 1.0e-3}

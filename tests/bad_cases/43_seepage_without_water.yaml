@@ -1,12 +1,16 @@
-# expect: key 'couplings.seepage': a seepage coupling needs a water and a soil layer
+# expect: key 'couplings.0.between': no layer named 'water'
 name: bad
 particles: {dx: 0.05}
 time: {end: 0.1}
-soil:
-  porosity: 0.3
-  grain_density: 2650
-  law: {model: linear_elastic, young_modulus: 1.0e6, poisson_ratio: 0.3}
-  blocks:
-    - {min: [0, 0], max: [0.5, 0.25]}
+phases:
+  - name: soil
+    model: soil
+    porosity: 0.3
+    grain_density: 2650
+    law: {model: linear_elastic, young_modulus: 1.0e6, poisson_ratio: 0.3}
+    blocks:
+      - {min: [0, 0], max: [0.5, 0.25]}
 couplings:
-  seepage: {model: darcy, hydraulic_conductivity: 1.0e-3}
+  - model: seepage
+    between: [soil, water]
+    law: {model: darcy, hydraulic_conductivity: 1.0e-3}

@@ -17,14 +17,16 @@ domain:
 output:
   frame_interval: 0.5
   probe_interval: 0.05
-water:
-  density: 1000
-  eos: {model: tait, sound_speed: 22.0}   # > 10 sqrt(g H)
-  viscosity: {alpha: 0.02}
-  density_diffusion: 0.1
-  initial_pressure: hydrostatic
-  blocks:
-    - {min: [0, 0, 0], max: [0.3, 0.3, 0.4]}
+phases:
+  - name: water
+    model: water
+    density: 1000
+    eos: {model: tait, sound_speed: 22.0}   # > 10 sqrt(g H)
+    viscosity: {alpha: 0.02}
+    density_diffusion: 0.1
+    initial_pressure: hydrostatic
+    blocks:
+      - {min: [0, 0, 0], max: [0.3, 0.3, 0.4]}
 walls:
   - name: tank
     model: dummy

@@ -21,16 +21,18 @@ domain:
 output:
   frame_interval: 0.25
   probe_interval: 0.02
-water:
-  density: 1000
-  eos: {model: tait, sound_speed: 28.0}   # 10 sqrt(g h1)
-  viscosity: {alpha: 0.05}
-  xsph: 0.001
-  density_diffusion: 0.1
-  initial_pressure: hydrostatic
-  blocks:
-    - {min: [0, 0], max: [1.0, 0.8]}
-    - {min: [1.0, 0], max: [2.0, 0.4]}
+phases:
+  - name: water
+    model: water
+    density: 1000
+    eos: {model: tait, sound_speed: 28.0}   # 10 sqrt(g h1)
+    viscosity: {alpha: 0.05}
+    xsph: 0.001
+    density_diffusion: 0.1
+    initial_pressure: hydrostatic
+    blocks:
+      - {min: [0, 0], max: [1.0, 0.8]}
+      - {min: [1.0, 0], max: [2.0, 0.4]}
 walls:
   - name: tank
     model: dummy
