@@ -14,7 +14,8 @@ namespace geosph {
 
 class CrossingMonitor final : public Component<2> {
  public:
-  CrossingMonitor(std::string wall, std::size_t fluid_layer, std::vector<std::pair<Vec<2>, Vec<2>>> segments)
+  CrossingMonitor(std::string wall, std::size_t fluid_layer,
+                  std::vector<std::pair<Vec<2>, Vec<2>>> segments)
       : wall_(std::move(wall)), fluid_(fluid_layer), segments_(std::move(segments)) {}
 
   std::string name() const override { return wall_ + " crossing monitor"; }
@@ -42,7 +43,9 @@ class CrossingMonitor final : public Component<2> {
     crossings_ += count;
   }
 
-  void save_state(StateMap& s) const override { s["crossings." + wall_] = {static_cast<double>(crossings_)}; }
+  void save_state(StateMap& s) const override {
+    s["crossings." + wall_] = {static_cast<double>(crossings_)};
+  }
   void load_state(const StateMap& s) override {
     const auto it = s.find("crossings." + wall_);
     if (it != s.end() && !it->second.empty()) crossings_ = static_cast<long>(it->second[0]);

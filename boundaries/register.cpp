@@ -15,36 +15,49 @@ RepulsiveWall repulsive_from(const Config& c, const WallContext<D>& ctx) {
 
 template <int D>
 void register_walls(WallRegistry<D>& r) {
-  r.add("dummy", [](const Config& c, WallContext<D>& ctx) {
-    if (ctx.solid) {
-      // Soil: the wall carries the extrapolated stress; no-slip or free-slip.
-      const bool free_slip = c.choice("slip", "no_slip", {"no_slip", "free_slip"}) == "free_slip";
-      ctx.sim.world.layers[ctx.layer].add_tensor("stress");
-      ctx.sim.components.push_back(std::make_unique<StressWall<D>>(c.string("name"), ctx.layer, ctx.solid->layer()));
-      ctx.solid->add_stress_wall(ctx.layer, free_slip);
-      return;
-    }
-    if (!ctx.fluid) c.fail_here("a dummy wall needs a water or soil layer to hold");
-    ctx.sim.components.push_back(std::make_unique<DummyWall<D>>(c.string("name"), ctx.layer, *ctx.fluid));
-    ctx.fluid->add_dummy_wall(ctx.layer);
-    if (c.has("repulsive")) {
-      const Config rc = c.child("repulsive");
-      ctx.fluid->add_repulsive_wall(repulsive_from(rc, ctx));
-      rc.done();
-    }
-  }, {{"layers", "-", 3, 1, 20, "rows of wall particles"},
-      {"holds", "-", 0, 0, 0, "water, soil or soil_and_water", false, "water if the case has it, else soil"},
-      {"slip", "-", 0, 0, 0, "soil walls: no_slip or free_slip", false, "no_slip"},
-      {"repulsive.strength", "m^2/s^2", NAN, 0.0, 1e300, "optional Monaghan force on top (D ~ g H)", true, "none"},
-      {"repulsive.cutoff", "m", 0.0, 0.0, 1e300, "r0 of that force", true, "dx"}},
-        "dummy particles carrying the extrapolated fluid pressure (Adami et al. 2012)");
-  r.add("repulsive", [](const Config& c, WallContext<D>& ctx) {
-    if (!ctx.fluid) c.fail_here("a repulsive wall acts on water: the case has none, or the wall holds soil");
-    ctx.fluid->add_repulsive_wall(repulsive_from(c, ctx));
-  }, {{"layers", "-", 3, 1, 20, "rows of wall particles"},
-      {"strength", "m^2/s^2", NAN, 0.0, 1e300, "D of the Lennard-Jones force, of the order of g H"},
-      {"cutoff", "m", 0.0, 0.0, 1e300, "r0, the force acts inside it", true, "dx"}},
-        "Monaghan (1994) repulsive particles, f = D[(r0/r)^12 - (r0/r)^4] x / r^2");
+  r.add(
+      "dummy",
+      [](const Config& c, WallContext<D>& ctx) {
+        if (ctx.solid) {
+          // Soil: the wall carries the extrapolated stress; no-slip or free-slip.
+          const bool free_slip =
+              c.choice("slip", "no_slip", {"no_slip", "free_slip"}) == "free_slip";
+          ctx.sim.world.layers[ctx.layer].add_tensor("stress");
+          ctx.sim.components.push_back(
+              std::make_unique<StressWall<D>>(c.string("name"), ctx.layer, ctx.solid->layer()));
+          ctx.solid->add_stress_wall(ctx.layer, free_slip);
+          return;
+        }
+        if (!ctx.fluid) c.fail_here("a dummy wall needs a water or soil layer to hold");
+        ctx.sim.components.push_back(
+            std::make_unique<DummyWall<D>>(c.string("name"), ctx.layer, *ctx.fluid));
+        ctx.fluid->add_dummy_wall(ctx.layer);
+        if (c.has("repulsive")) {
+          const Config rc = c.child("repulsive");
+          ctx.fluid->add_repulsive_wall(repulsive_from(rc, ctx));
+          rc.done();
+        }
+      },
+      {{"layers", "-", 3, 1, 20, "rows of wall particles"},
+       {"holds", "-", 0, 0, 0, "water, soil or soil_and_water", false,
+        "water if the case has it, else soil"},
+       {"slip", "-", 0, 0, 0, "soil walls: no_slip or free_slip", false, "no_slip"},
+       {"repulsive.strength", "m^2/s^2", NAN, 0.0, 1e300,
+        "optional Monaghan force on top (D ~ g H)", true, "none"},
+       {"repulsive.cutoff", "m", 0.0, 0.0, 1e300, "r0 of that force", true, "dx"}},
+      "dummy particles carrying the extrapolated fluid pressure (Adami et al. 2012)");
+  r.add(
+      "repulsive",
+      [](const Config& c, WallContext<D>& ctx) {
+        if (!ctx.fluid)
+          c.fail_here("a repulsive wall acts on water: the case has none, or the wall holds soil");
+        ctx.fluid->add_repulsive_wall(repulsive_from(c, ctx));
+      },
+      {{"layers", "-", 3, 1, 20, "rows of wall particles"},
+       {"strength", "m^2/s^2", NAN, 0.0, 1e300,
+        "D of the Lennard-Jones force, of the order of g H"},
+       {"cutoff", "m", 0.0, 0.0, 1e300, "r0, the force acts inside it", true, "dx"}},
+      "Monaghan (1994) repulsive particles, f = D[(r0/r)^12 - (r0/r)^4] x / r^2");
 }
 
 template void register_walls<2>(WallRegistry<2>&);

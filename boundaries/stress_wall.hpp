@@ -17,8 +17,12 @@ class StressWall final : public Component<D> {
 
   std::vector<Stage<D>> stages(const World<D>& w) override {
     const std::string wall = w.layers[wall_].name(), soil = w.layers[soil_].name();
-    return {{"wall stress from the soil", wall, {soil}, fields_of(soil, {"x", "stress", "rho"}),
-             fields_of(wall, {"x", "normal"}), fields_of(wall, {"stress"}),
+    return {{"wall stress from the soil",
+             wall,
+             {soil},
+             fields_of(soil, {"x", "stress", "rho"}),
+             fields_of(wall, {"x", "normal"}),
+             fields_of(wall, {"stress"}),
              [this](World<D>& world) { extrapolate(world); }}};
   }
 
@@ -41,14 +45,16 @@ class StressWall final : public Component<D> {
     const std::vector<Mat3>& soil_stress;
     Vec<D> gravity;
     Acc initialize(std::size_t) const { return {}; }
-    void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j, const Pair<D>& pr) const {
+    void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
+                  const Pair<D>& pr) const {
       if (normal[i].dot(pr.xij) > 0.0) return;  // the soil behind a thin wall is not ours
       acc.w += pr.w;
       acc.sw += pr.w * soil_stress[j];
       acc.rho_x += s.set->rho[j] * pr.w * pr.xij;
     }
     void update(std::size_t i, const Acc& acc) const {
-      stress[i] = acc.w > 0.0 ? Mat3((acc.sw - gravity.dot(acc.rho_x) * Mat3::Identity()) / acc.w) : Mat3::Zero();
+      stress[i] = acc.w > 0.0 ? Mat3((acc.sw - gravity.dot(acc.rho_x) * Mat3::Identity()) / acc.w)
+                              : Mat3::Zero();
     }
   };
   std::string name_;

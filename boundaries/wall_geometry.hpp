@@ -58,7 +58,8 @@ inline std::vector<WallPoint<2>> segment_wall(const Vec<2>& from, const Vec<2>& 
     for (int l = 0; l < layers; ++l) {
       const double off = (l - 0.5 * (layers - 1)) * dx;
       const Vec<2> p = from + (a + 0.5) * (len / along) * t + off * nrm;
-      const Vec<2> side = std::fabs(off) < 1e-12 ? Vec<2>::Zero() : Vec<2>((off > 0 ? 1.0 : -1.0) * nrm);
+      const Vec<2> side =
+          std::fabs(off) < 1e-12 ? Vec<2>::Zero() : Vec<2>((off > 0 ? 1.0 : -1.0) * nrm);
       out.push_back({p, side});
     }
   return out;

@@ -117,7 +117,8 @@ Config Config::load_string(const std::string& text, const std::string& name,
         next = cur[list_item(cur, parts[k], ov)];
       } else {
         if (!cur.IsMap() && !cur.IsNull())
-          throw ConfigError("--set " + ov + ": '" + parts[k] + "' is a value, not a mapping of keys");
+          throw ConfigError("--set " + ov + ": '" + parts[k] +
+                            "' is a value, not a mapping of keys");
         next = cur[parts[k]];
         if (!next.IsDefined() || next.IsNull()) {
           cur[parts[k]] = YAML::Node(YAML::NodeType::Map);
@@ -132,7 +133,8 @@ Config Config::load_string(const std::string& text, const std::string& name,
     } else if (last.IsMap() || last.IsNull()) {
       last[parts.back()] = parsed;
     } else {
-      throw ConfigError("--set " + ov + ": '" + key + "' goes inside a value that is not a mapping");
+      throw ConfigError("--set " + ov + ": '" + key +
+                        "' goes inside a value that is not a mapping");
     }
     with->overridden.insert(key);
   }
@@ -146,8 +148,6 @@ Config Config::load_file(const std::string& file, const std::vector<std::string>
   ss << in.rdbuf();
   return load_string(ss.str(), file, overrides);
 }
-
-
 
 std::string Config::locate(const YAML::Mark& m, const std::string& dotted_key) const {
   if (origin_->overridden.count(dotted_key)) return "--set " + dotted_key;
@@ -194,7 +194,8 @@ bool Config::has(const std::string& key) const {
 double Config::number(const std::string& key, Range range) const {
   mark_used(key);
   YAML::Node n = get(key);
-  if (!n.IsDefined() || n.IsNull()) fail(key, "is required (expected a number " + range.describe() + ")");
+  if (!n.IsDefined() || n.IsNull())
+    fail(key, "is required (expected a number " + range.describe() + ")");
   if (!n.IsScalar()) fail(key, "expected a number, got " + scalar_text(n));
   double v = 0.0;
   try {
@@ -277,7 +278,8 @@ std::string Config::choice(const std::string& key, const std::string& fallback,
 std::vector<double> Config::numbers(const std::string& key, std::size_t count) const {
   mark_used(key);
   YAML::Node n = get(key);
-  if (!n.IsDefined() || n.IsNull()) fail(key, "is required (expected a list of " + std::to_string(count) + " numbers)");
+  if (!n.IsDefined() || n.IsNull())
+    fail(key, "is required (expected a list of " + std::to_string(count) + " numbers)");
   if (!n.IsSequence() || n.size() != count)
     fail(key, "expected a list of " + std::to_string(count) + " numbers, got " +
                   (n.IsSequence() ? "a list of " + std::to_string(n.size()) : scalar_text(n)));
@@ -286,8 +288,8 @@ std::vector<double> Config::numbers(const std::string& key, std::size_t count) c
     try {
       out.push_back(n[k].as<double>());
     } catch (const YAML::Exception&) {
-      throw ConfigError(locate(n[k].Mark(), dotted(key)) + ": key '" + dotted(key) +
-                        "': item " + std::to_string(k) + " is not a number (" + scalar_text(n[k]) + ")");
+      throw ConfigError(locate(n[k].Mark(), dotted(key)) + ": key '" + dotted(key) + "': item " +
+                        std::to_string(k) + " is not a number (" + scalar_text(n[k]) + ")");
     }
     if (!std::isfinite(out.back())) fail(key, "items must be finite numbers");
   }
@@ -323,7 +325,8 @@ std::vector<std::vector<double>> Config::table(const std::string& key, std::size
   std::vector<std::vector<double>> out;
   for (std::size_t k = 0; k < n.size(); ++k) {
     const YAML::Node row = n[k];
-    const std::string at = locate(row.Mark(), dotted(key)) + ": key '" + dotted(key) + "': row " + std::to_string(k);
+    const std::string at =
+        locate(row.Mark(), dotted(key)) + ": key '" + dotted(key) + "': row " + std::to_string(k);
     if (!row.IsSequence() || row.size() != width)
       throw ConfigError(at + ": expected " + std::to_string(width) + " numbers");
     std::vector<double> r;

@@ -79,8 +79,8 @@ class Config {
   // A list of rows of numbers, each `width` long (reference tables).
   std::vector<std::vector<double>> table(const std::string& key, std::size_t width) const;
 
-  Config child(const std::string& key) const;          // a mapping, required
-  Config child_or_empty(const std::string& key) const;  // a mapping, or {} when absent
+  Config child(const std::string& key) const;              // a mapping, required
+  Config child_or_empty(const std::string& key) const;     // a mapping, or {} when absent
   std::vector<Config> list(const std::string& key) const;  // a sequence of mappings
   std::vector<std::string> keys() const;
 
@@ -93,7 +93,9 @@ class Config {
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
   [[noreturn]] void fail_here(const std::string& what) const;
   std::string where(const std::string& key) const;
-  std::string dotted(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string dotted(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
   const std::string& file() const { return origin_->file; }
 
  private:

@@ -12,7 +12,8 @@ template <int D>
 std::vector<Vec<D>> lattice_box(const Vec<D>& lo, const Vec<D>& hi, double dx) {
   std::vector<Vec<D>> out;
   int n[3] = {1, 1, 1};
-  for (int d = 0; d < D; ++d) n[d] = std::max(0, static_cast<int>(std::lround((hi[d] - lo[d]) / dx)));
+  for (int d = 0; d < D; ++d)
+    n[d] = std::max(0, static_cast<int>(std::lround((hi[d] - lo[d]) / dx)));
   for (int k = 0; k < n[2]; ++k)
     for (int j = 0; j < n[1]; ++j)
       for (int i = 0; i < n[0]; ++i) {

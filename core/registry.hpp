@@ -15,7 +15,8 @@ namespace geosph {
 
 // One parameter of a registered model: what `geosph models` prints and the loader validates.
 struct ParamSpec {
-  ParamSpec(std::string name_, std::string unit_, double default_value_ = std::numeric_limits<double>::quiet_NaN(),
+  ParamSpec(std::string name_, std::string unit_,
+            double default_value_ = std::numeric_limits<double>::quiet_NaN(),
             double min_ = -std::numeric_limits<double>::infinity(),
             double max_ = std::numeric_limits<double>::infinity(), std::string description_ = {},
             bool min_exclusive_ = false, std::string default_text_ = {})

@@ -4,11 +4,13 @@ namespace geosph {
 
 namespace {
 
-std::string probe_name(const Config& c, const std::string& key, const std::vector<std::string>& probes) {
+std::string probe_name(const Config& c, const std::string& key,
+                       const std::vector<std::string>& probes) {
   const std::string p = c.string(key);
   if (std::find(probes.begin(), probes.end(), p) == probes.end()) {
     const std::string near = closest_match(p, probes);
-    c.fail(key, "no probe named '" + p + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    c.fail(key,
+           "no probe named '" + p + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
   }
   return p;
 }
@@ -42,7 +44,8 @@ class RelativeChange final : public Result {
 // Largest minus smallest value of a probe from a time on (drift, sloshing amplitude).
 class ValueRange final : public Result {
  public:
-  ValueRange(std::string n, std::string p, double from) : Result(std::move(n)), p_(p), from_(from) {}
+  ValueRange(std::string n, std::string p, double from)
+      : Result(std::move(n)), p_(p), from_(from) {}
   double evaluate(const ProbeSeries& s) const override {
     const auto& v = s.of(p_);
     double lo = INFINITY, hi = -INFINITY;
@@ -105,54 +108,72 @@ class ReferenceRms final : public Result {
 }  // namespace
 
 void register_results(ResultRegistry& r) {
-  r.add("difference", [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
-    c.string("model");
-    auto n = c.string("name");
-    const auto of = c.words("of");
-    if (of.size() != 2) c.fail("of", "expected two probe names [a, b]");
-    for (const auto& p : of)
-      if (std::find(probes.begin(), probes.end(), p) == probes.end()) c.fail("of", "no probe named '" + p + "'");
-    const std::string a = of[0], b = of[1];
-    c.done();
-    return std::make_unique<Difference>(n, a, b);
-  }, {}, "final value of probe a minus that of probe b; keys: of: [a, b]");
-  r.add("relative_change", [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
-    c.string("model");
-    auto n = c.string("name");
-    auto p = probe_name(c, "probe", probes);
-    c.done();
-    return std::make_unique<RelativeChange>(n, p);
-  }, {}, "final / initial - 1 of a probe; keys: probe");
-  r.add("range", [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
-    c.string("model");
-    auto n = c.string("name");
-    auto p = probe_name(c, "probe", probes);
-    const double from = c.number("from", 0.0, geosph::Range::non_negative());
-    c.done();
-    return std::make_unique<ValueRange>(n, p, from);
-  }, {}, "max - min of a probe for t >= from; keys: probe, from");
-  r.add("maximum", [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
-    c.string("model");
-    auto n = c.string("name");
-    auto p = probe_name(c, "probe", probes);
-    const double from = c.number("from", 0.0, geosph::Range::non_negative());
-    return std::make_unique<Maximum>(n, p, from);
-  }, {}, "largest value of a probe for t >= from; keys: probe, from");
-  r.add("reference_rms", [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
-    c.string("model");
-    auto n = c.string("name");
-    auto p = probe_name(c, "probe", probes);
-    const double ts = c.number("time_scale", 1.0, geosph::Range::positive());
-    const double vs = c.number("value_scale", 1.0, geosph::Range::positive());
-    const double until = c.number("until", 1e300);
-    std::vector<std::pair<double, double>> ref;
-    for (const auto& row : c.table("reference", 2)) {
-      if (row[1] == 0.0) c.fail("reference", "reference values must be non-zero");
-      ref.emplace_back(row[0], row[1]);
-    }
-    c.done();
-    return std::make_unique<ReferenceRms>(n, p, ts, vs, until, ref);
-  }, {}, "RMS relative error against a reference table [[T, Z], ...]; keys: probe, time_scale, value_scale, until, reference");
+  r.add(
+      "difference",
+      [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+        c.string("model");
+        auto n = c.string("name");
+        const auto of = c.words("of");
+        if (of.size() != 2) c.fail("of", "expected two probe names [a, b]");
+        for (const auto& p : of)
+          if (std::find(probes.begin(), probes.end(), p) == probes.end())
+            c.fail("of", "no probe named '" + p + "'");
+        const std::string &a = of[0], &b = of[1];
+        c.done();
+        return std::make_unique<Difference>(n, a, b);
+      },
+      {}, "final value of probe a minus that of probe b; keys: of: [a, b]");
+  r.add(
+      "relative_change",
+      [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+        c.string("model");
+        auto n = c.string("name");
+        auto p = probe_name(c, "probe", probes);
+        c.done();
+        return std::make_unique<RelativeChange>(n, p);
+      },
+      {}, "final / initial - 1 of a probe; keys: probe");
+  r.add(
+      "range",
+      [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+        c.string("model");
+        auto n = c.string("name");
+        auto p = probe_name(c, "probe", probes);
+        const double from = c.number("from", 0.0, geosph::Range::non_negative());
+        c.done();
+        return std::make_unique<ValueRange>(n, p, from);
+      },
+      {}, "max - min of a probe for t >= from; keys: probe, from");
+  r.add(
+      "maximum",
+      [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+        c.string("model");
+        auto n = c.string("name");
+        auto p = probe_name(c, "probe", probes);
+        const double from = c.number("from", 0.0, geosph::Range::non_negative());
+        return std::make_unique<Maximum>(n, p, from);
+      },
+      {}, "largest value of a probe for t >= from; keys: probe, from");
+  r.add(
+      "reference_rms",
+      [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+        c.string("model");
+        auto n = c.string("name");
+        auto p = probe_name(c, "probe", probes);
+        const double ts = c.number("time_scale", 1.0, geosph::Range::positive());
+        const double vs = c.number("value_scale", 1.0, geosph::Range::positive());
+        const double until = c.number("until", 1e300);
+        std::vector<std::pair<double, double>> ref;
+        for (const auto& row : c.table("reference", 2)) {
+          if (row[1] == 0.0) c.fail("reference", "reference values must be non-zero");
+          ref.emplace_back(row[0], row[1]);
+        }
+        c.done();
+        return std::make_unique<ReferenceRms>(n, p, ts, vs, until, ref);
+      },
+      {},
+      "RMS relative error against a reference table [[T, Z], ...]; keys: probe, time_scale, "
+      "value_scale, until, reference");
 }
 
 }  // namespace geosph

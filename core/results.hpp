@@ -48,7 +48,8 @@ class Result {
   std::string name_;
 };
 
-using ResultRegistry = Registry<std::unique_ptr<Result>, const Config&, const std::vector<std::string>&>;
+using ResultRegistry =
+    Registry<std::unique_ptr<Result>, const Config&, const std::vector<std::string>&>;
 
 // difference, relative_change, range, reference_rms.
 void register_results(ResultRegistry& registry);

@@ -63,7 +63,9 @@ class Interrupted : public std::runtime_error {
 
 namespace detail {
 inline volatile std::sig_atomic_t stop_signal = 0;
-inline void on_signal(int sig) { stop_signal = sig; }
+inline void on_signal(int sig) {
+  stop_signal = sig;
+}
 }  // namespace detail
 
 template <int D>
@@ -127,8 +129,8 @@ class Runner {
           checkpoint();
           finish();
           std::ostringstream os;
-          os << "interrupted by signal " << detail::stop_signal << " at step " << w.step << ", t = " << w.t
-             << " s; continue with --restart " << report_.last_checkpoint;
+          os << "interrupted by signal " << detail::stop_signal << " at step " << w.step
+             << ", t = " << w.t << " s; continue with --restart " << report_.last_checkpoint;
           throw Interrupted(os.str());
         }
       }
@@ -148,7 +150,8 @@ class Runner {
     checkpoint();
     progress(start, true);
     finish();
-    report_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    report_.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     report_.steps = w.step;
     return report_;
   }
@@ -156,7 +159,8 @@ class Runner {
  private:
   void start_outputs() {
     if (opt_.vtk) pvd_.emplace(base_ + ".pvd");
-    if (opt_.hdf5) h5_ = std::make_unique<Hdf5Writer>(base_ + ".h5", opt_.case_text, opt_.resolved_text, D);
+    if (opt_.hdf5)
+      h5_ = std::make_unique<Hdf5Writer>(base_ + ".h5", opt_.case_text, opt_.resolved_text, D);
     csv_.open(csv_path(), std::ios::trunc);
     csv_ << header() << "\n";
   }
@@ -173,8 +177,9 @@ class Runner {
     };
     next_probe_ = get("runner.next_probe", w.t + opt_.probe_interval);
     next_frame_ = get("runner.next_frame", w.t + opt_.frame_interval);
-    next_checkpoint_ = opt_.checkpoint_interval > 0 ? get("runner.next_checkpoint", w.t + opt_.checkpoint_interval)
-                                                    : INFINITY;
+    next_checkpoint_ = opt_.checkpoint_interval > 0
+                           ? get("runner.next_checkpoint", w.t + opt_.checkpoint_interval)
+                           : INFINITY;
     if (!std::isfinite(next_checkpoint_) && opt_.checkpoint_interval > 0)
       next_checkpoint_ = w.t + opt_.checkpoint_interval;
     if (state.count("runner.frame_times")) frame_times_ = state["runner.frame_times"];
@@ -193,7 +198,8 @@ class Runner {
         while (std::getline(ls, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
         if (row.size() != probes_.size() + 1 || row[0] > w.t + 1e-12) break;
         report_.series.t.push_back(row[0]);
-        for (std::size_t k = 0; k < probes_.size(); ++k) report_.series.values[k].push_back(row[k + 1]);
+        for (std::size_t k = 0; k < probes_.size(); ++k)
+          report_.series.values[k].push_back(row[k + 1]);
         kept.push_back(line);
       }
     }
@@ -211,10 +217,13 @@ class Runner {
       pvd_->write();
     }
     if (opt_.hdf5)
-      h5_ = Hdf5Writer::resume(base_ + ".h5", opt_.case_text, opt_.resolved_text, D, report_.frames);
+      h5_ =
+          Hdf5Writer::resume(base_ + ".h5", opt_.case_text, opt_.resolved_text, D, report_.frames);
   }
 
-  std::string csv_path() const { return (std::filesystem::path(opt_.out_dir) / "probes.csv").string(); }
+  std::string csv_path() const {
+    return (std::filesystem::path(opt_.out_dir) / "probes.csv").string();
+  }
   std::string header() const {
     std::string h = "t";
     for (const auto& p : probes_) h += "," + p->name();
@@ -222,8 +231,8 @@ class Runner {
   }
   std::string vtp_name(std::size_t layer, int f) const {
     std::ostringstream name;
-    name << opt_.case_name << "_" << sim_.world.layers[layer].name() << "_" << std::setw(5) << std::setfill('0') << f
-         << ".vtp";
+    name << opt_.case_name << "_" << sim_.world.layers[layer].name() << "_" << std::setw(5)
+         << std::setfill('0') << f << ".vtp";
     return name.str();
   }
 
@@ -274,7 +283,8 @@ class Runner {
     std::vector<fs::path> all;
     for (const auto& e : fs::directory_iterator(dir)) {
       const std::string fn = e.path().filename().string();
-      if (fn.rfind(opt_.case_name + "_step", 0) == 0 && e.path().extension() == ".h5") all.push_back(e.path());
+      if (fn.rfind(opt_.case_name + "_step", 0) == 0 && e.path().extension() == ".h5")
+        all.push_back(e.path());
     }
     std::sort(all.begin(), all.end());
     for (std::size_t k = 0; k + static_cast<std::size_t>(opt_.checkpoints_kept) < all.size(); ++k)
@@ -299,8 +309,9 @@ class Runner {
     const double eta = done > 0 ? elapsed * (opt_.end_time - w.t) / done : 0.0;
     std::string counts;
     for (const auto& l : w.layers) counts += " " + l.name() + " " + std::to_string(l.size());
-    std::fprintf(stderr, "%sstep %zu  t = %.4g / %.4g s  dt = %.3g s  particles:%s  ETA %.0f s%s", tty ? "\r" : "",
-                 w.step, w.t, opt_.end_time, w.dt, counts.c_str(), eta, tty && !last ? "   " : "\n");
+    std::fprintf(stderr, "%sstep %zu  t = %.4g / %.4g s  dt = %.3g s  particles:%s  ETA %.0f s%s",
+                 tty ? "\r" : "", w.step, w.t, opt_.end_time, w.dt, counts.c_str(), eta,
+                 tty && !last ? "   " : "\n");
     std::fflush(stderr);
   }
 

@@ -26,7 +26,7 @@ class ScheduleError : public std::runtime_error {
 
 template <int D>
 struct Schedule {
-  std::vector<Stage<D>> stages;               // in run order
+  std::vector<Stage<D>> stages;                // in run order
   std::vector<std::vector<std::string>> halo;  // halo[k]: fields to exchange before stage k
 };
 

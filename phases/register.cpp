@@ -12,7 +12,8 @@ void register_phases(PhaseRegistry<D>& r) {
         return make_water_phase<D>(c, ctx.world, ctx.layer, ctx.equations_of_state);
       },
       {{"density", "kg/m^3", 1000.0, 0.0, 1e300, "reference density rho0", true},
-       {"eos", "-", 0, 0, 0, "equation of state {model: tait, sound_speed: ...}", false, "required"},
+       {"eos", "-", 0, 0, 0, "equation of state {model: tait, sound_speed: ...}", false,
+        "required"},
        {"viscosity.alpha", "-", 0.02, 0.0, 1e300, "Monaghan artificial viscosity, linear"},
        {"viscosity.beta", "-", 0.0, 0.0, 1e300, "Monaghan artificial viscosity, quadratic"},
        {"xsph", "-", 0.001, 0.0, 1.0, "XSPH epsilon"},

@@ -34,7 +34,8 @@ TEST(BadCases, EachGivesItsMessage) {
       ADD_FAILURE() << entry.path().filename() << ": accepted, expected: " << expect;
     } catch (const ConfigError& e) {
       const std::string msg = e.what();
-      EXPECT_EQ(msg.rfind(entry.path().string(), 0), 0u) << "message does not start with the file: " << msg;
+      EXPECT_EQ(msg.rfind(entry.path().string(), 0), 0u)
+          << "message does not start with the file: " << msg;
       EXPECT_NE(msg.find(expect), std::string::npos)
           << entry.path().filename() << "\n  got:      " << msg << "\n  expected: " << expect;
     } catch (const std::exception& e) {
@@ -46,7 +47,8 @@ TEST(BadCases, EachGivesItsMessage) {
 
 TEST(ShippedCases, AllValidate) {
   int count = 0;
-  for (const auto& entry : fs::recursive_directory_iterator(fs::path(GEOSPH_SOURCE_DIR) / "cases")) {
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(GEOSPH_SOURCE_DIR) / "cases")) {
     if (entry.path().extension() != ".yaml") continue;
     ++count;
     EXPECT_NO_THROW(check_case(entry.path().string(), {})) << entry.path();
@@ -56,22 +58,25 @@ TEST(ShippedCases, AllValidate) {
 
 TEST(Overrides, SetChangesAValueAndIsValidated) {
   const std::string file = std::string(GEOSPH_SOURCE_DIR) + "/cases/hydrostatic/hydrostatic.yaml";
-  const Config c = Config::load_file(file, {"particles.dx=0.05", "phases.water.eos.sound_speed=40"});
+  const Config c =
+      Config::load_file(file, {"particles.dx=0.05", "phases.water.eos.sound_speed=40"});
   EXPECT_DOUBLE_EQ(c.child("particles").number("dx"), 0.05);
   try {
     check_case(file, {"particles.dx=-1"});
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("--set particles.dx: key 'particles.dx': expected a number > 0"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("--set particles.dx: key 'particles.dx': expected a number > 0"),
+        std::string::npos)
         << e.what();
   }
   try {
     check_case(file, {"particles.dxx=0.01"});
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown key 'particles.dxx' (did you mean 'particles.dx'?)"),
-              std::string::npos)
+    EXPECT_NE(
+        std::string(e.what()).find("unknown key 'particles.dxx' (did you mean 'particles.dx'?)"),
+        std::string::npos)
         << e.what();
   }
   EXPECT_THROW(Config::load_file(file, {"no_equals_sign"}), ConfigError);
@@ -106,7 +111,8 @@ TEST(Geometry, PolylineWallBuildsWithSharedCornersOnce) {
            "phases:\n  - name: water\n    model: water\n    eos: {model: tait, sound_speed: 20}\n"
            "    blocks:\n      - {min: [0, 0], max: [0.5, 0.5]}\n"
            "walls:\n  - {name: tank, box: {min: [0, 0], max: [1, 1], open: [top]}}\n"
-           "  - {name: step, layers: 1, polyline: {points: [[0.6, 0.3], [0.8, 0.3], [0.8, 0.6]]}}\n";
+           "  - {name: step, layers: 1, polyline: {points: [[0.6, 0.3], [0.8, 0.3], [0.8, "
+           "0.6]]}}\n";
   }
   CaseRequest rq;
   rq.file = file;

@@ -46,7 +46,8 @@ TEST(EosRegistry, CreatesByNameAndRejectsUnknownNames) {
     r.create("tait", bad, 1000.0);
     FAIL() << "no error for a misspelt parameter";
   } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown key 'gama' (did you mean 'gamma'?)"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("unknown key 'gama' (did you mean 'gamma'?)"),
+              std::string::npos)
         << e.what();
   }
 }

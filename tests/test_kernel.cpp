@@ -38,7 +38,8 @@ TEST(Kernel, CubicSpline3DIntegratesToOne) {
 TEST(Kernel, WendlandIntegratesToOneIn2DAnd3D) {
   WendlandC2<2> k2(1.0);
   WendlandC2<3> k3(1.0);
-  EXPECT_NEAR(lattice_sum<2>(0.01, 220, [&](const Vec<2>& x) { return k2.w(x.norm()); }), 1.0, 1e-4);
+  EXPECT_NEAR(lattice_sum<2>(0.01, 220, [&](const Vec<2>& x) { return k2.w(x.norm()); }), 1.0,
+              1e-4);
   EXPECT_NEAR(lattice_sum<3>(0.04, 55, [&](const Vec<3>& x) { return k3.w(x.norm()); }), 1.0, 1e-3);
 }
 
@@ -46,7 +47,8 @@ TEST(Kernel, SeedPaperLatticeSums) {
   // REFERENCES.md: sum W V = 0.9998 at h = 1.2 dx and 0.9999 at h = 1.3 dx.
   for (auto [ratio, expected] : {std::pair{1.2, 0.9998}, std::pair{1.3, 0.9999}}) {
     CubicSpline<2> k(ratio);
-    EXPECT_NEAR(lattice_sum<2>(1.0, 4, [&](const Vec<2>& x) { return k.w(x.norm()); }), expected, 1e-4)
+    EXPECT_NEAR(lattice_sum<2>(1.0, 4, [&](const Vec<2>& x) { return k.w(x.norm()); }), expected,
+                1e-4)
         << "h/dx = " << ratio;
   }
 }

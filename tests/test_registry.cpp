@@ -7,7 +7,9 @@ using namespace geosph;
 
 TEST(Registry, AddCreateAndList) {
   Registry<int, int> r("doubler");
-  r.add("twice", [](int x) { return 2 * x; }, {{"factor", "-", 2.0, 0.0, 10.0, "scale", false}}, "doubles");
+  r.add(
+      "twice", [](int x) { return 2 * x; }, {{"factor", "-", 2.0, 0.0, 10.0, "scale", false}},
+      "doubles");
   r.add("thrice", [](int x) { return 3 * x; });
   EXPECT_EQ(r.create("twice", 4), 8);
   EXPECT_EQ(r.keys(), (std::vector<std::string>{"thrice", "twice"}));

@@ -15,8 +15,8 @@ using namespace geosph;
 namespace {
 Stage<2> stage(std::string name, std::vector<std::string> neighbour_reads,
                std::vector<std::string> writes, std::vector<std::string> reads = {}) {
-  return {std::move(name), "a", {}, std::move(neighbour_reads), std::move(reads),
-          std::move(writes), [](World<2>&) {}};
+  return {std::move(name), "a", {}, std::move(neighbour_reads), std::move(reads), std::move(writes),
+          [](World<2>&) {}};
 }
 std::vector<std::string> names(const Schedule<2>& s) {
   std::vector<std::string> out;
@@ -27,10 +27,10 @@ std::vector<std::string> names(const Schedule<2>& s) {
 
 TEST(Schedule, ReadersRunAfterTheirProducersWhateverTheDeclaredOrder) {
   const std::set<std::string> given{"a.x", "a.rho"};
-  const auto s = make_schedule<2>({stage("rates", {"a.x", "a.p"}, {"a.acc"}),
-                                   stage("pressure", {}, {"a.p"}, {"a.rho"}),
-                                   stage("other", {"a.x"}, {"a.q"})},
-                                  given, given);
+  const auto s = make_schedule<2>(
+      {stage("rates", {"a.x", "a.p"}, {"a.acc"}), stage("pressure", {}, {"a.p"}, {"a.rho"}),
+       stage("other", {"a.x"}, {"a.q"})},
+      given, given);
   EXPECT_EQ(names(s), (std::vector<std::string>{"pressure", "rates", "other"}));
   // Halo: the moved positions before the first neighbour read, the pressure after its writer.
   EXPECT_EQ(s.halo[0], std::vector<std::string>{});
@@ -40,10 +40,10 @@ TEST(Schedule, ReadersRunAfterTheirProducersWhateverTheDeclaredOrder) {
 
 TEST(Schedule, WritersOfOneFieldKeepTheirDeclaredOrder) {
   const std::set<std::string> given{"a.x"};
-  const auto s = make_schedule<2>(
-      {stage("drag", {"a.x"}, {"a.acc"}), stage("rates", {"a.p"}, {"a.acc"}),
-       stage("pressure", {}, {"a.p"})},
-      given, given);
+  const auto s =
+      make_schedule<2>({stage("drag", {"a.x"}, {"a.acc"}), stage("rates", {"a.p"}, {"a.acc"}),
+                        stage("pressure", {}, {"a.p"})},
+                       given, given);
   EXPECT_EQ(names(s), (std::vector<std::string>{"drag", "pressure", "rates"}));
 }
 
@@ -75,8 +75,12 @@ class LinearDrag final : public Component<D> {
   std::string name() const override { return "linear drag"; }
   std::vector<Stage<D>> stages(const World<D>& w) override {
     const std::string dst = w.layers[dst_].name(), src = w.layers[src_].name();
-    return {{"linear drag", dst, {src}, fields_of(src, {"x", "v", "m", "rho"}),
-             fields_of(dst, {"x", "v"}), fields_of(dst, {"a"}),
+    return {{"linear drag",
+             dst,
+             {src},
+             fields_of(src, {"x", "v", "m", "rho"}),
+             fields_of(dst, {"x", "v"}),
+             fields_of(dst, {"a"}),
              [this](World<D>& world) { drag(world); }}};
   }
 
@@ -100,8 +104,8 @@ class LinearDrag final : public Component<D> {
         if (a.w > 0.0) self.a[i] += rate * (a.vw / a.w - self.v[i]);
       }
     } pairs{w.layers[dst_], rate_};
-    run_interaction<D>(w.neighbours, dst_, w.layers[dst_], {{src_, &w.layers[src_], 0}},
-                       w.kernel, pairs);
+    run_interaction<D>(w.neighbours, dst_, w.layers[dst_], {{src_, &w.layers[src_], 0}}, w.kernel,
+                       pairs);
   }
   std::size_t dst_, src_;
   double rate_;
@@ -127,14 +131,14 @@ double mean_speed(const ParticleSet<2>& L) {
 
 TEST(NewCoupling, IsOneClassAndOneRegistrationLine) {
   Registries<2> reg = builtin_registries<2>();
-  reg.couplings.add(
-      "linear_drag",
-      [](const Config& c, CouplingContext<2>& ctx) -> std::unique_ptr<Component<2>> {
-        ctx.overlapping = true;  // the tracer shares the water's space
-        return std::make_unique<LinearDrag<2>>(ctx.between[0]->layer(), ctx.between[1]->layer(),
-                                               c.number("rate", Range::positive()));
-      },
-      {{"rate", "1/s", NAN, 0.0, 1e300, "drag rate", true}});
+  reg.couplings.add("linear_drag",
+                    [](const Config& c, CouplingContext<2>& ctx) -> std::unique_ptr<Component<2>> {
+                      ctx.overlapping = true;  // the tracer shares the water's space
+                      return std::make_unique<LinearDrag<2>>(ctx.between[0]->layer(),
+                                                             ctx.between[1]->layer(),
+                                                             c.number("rate", Range::positive()));
+                    },
+                    {{"rate", "1/s", NAN, 0.0, 1e300, "drag rate", true}});
   const std::string with = std::string(kTwoLayers) +
                            "couplings:\n  - {model: linear_drag, between: [tracer, water], "
                            "rate: 50}\n";

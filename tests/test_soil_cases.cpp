@@ -37,8 +37,9 @@ TEST(ColumnCollapse, PlateauStaysAndRunOutFallsWithFriction) {
   const double dx = 0.005, h0 = 0.1;
   const auto weak =
       run("column_collapse/column_collapse.yaml", {"particles.dx=0.005"}, "collapse_weak");
-  const auto strong = run("column_collapse/column_collapse.yaml",
-                          {"particles.dx=0.005", "phases.soil.law.friction_angle=30"}, "collapse_strong");
+  const auto strong =
+      run("column_collapse/column_collapse.yaml",
+          {"particles.dx=0.005", "phases.soil.law.friction_angle=30"}, "collapse_strong");
   for (const auto* r : {&weak, &strong}) {
     EXPECT_NEAR(r->results.at("plateau"), h0, dx);
     EXPECT_GT(r->results.at("relative_runout"), 0.1);

@@ -36,7 +36,8 @@ TEST(StrengthReduction, GrowthOverTheWindowDecides) {
 
 TEST(StrengthReduction, KeysAreChecked) {
   const std::string base =
-      "name: s\nphases:\n  - name: soil\n    model: soil\n    law: {model: drucker_prager, young_modulus: 1e8, cohesion: 1e4, "
+      "name: s\nphases:\n  - name: soil\n    model: soil\n    law: {model: drucker_prager, "
+      "young_modulus: 1e8, cohesion: 1e4, "
       "friction_angle: 20}\n"
       "probes:\n  - {name: crest, model: displacement, layer: soil}\n  - {name: top, model: "
       "surface_height, "

@@ -43,6 +43,7 @@ TEST(SegmentWall, RowsAcrossTheLineFaceTheirSide) {
 TEST(CrossingMonitor, DetectsAStepThroughTheCentreLine) {
   const Vec<2> a(1, 0.2), b(1, 1.2);
   EXPECT_TRUE(CrossingMonitor::segments_cross(Vec<2>(0.99, 0.5), Vec<2>(1.01, 0.5), a, b));
-  EXPECT_FALSE(CrossingMonitor::segments_cross(Vec<2>(0.99, 0.1), Vec<2>(1.01, 0.1), a, b));  // under the tip
+  EXPECT_FALSE(CrossingMonitor::segments_cross(Vec<2>(0.99, 0.1), Vec<2>(1.01, 0.1), a,
+                                               b));  // under the tip
   EXPECT_FALSE(CrossingMonitor::segments_cross(Vec<2>(0.9, 0.5), Vec<2>(0.95, 0.6), a, b));
 }

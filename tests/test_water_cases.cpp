@@ -1,10 +1,9 @@
 // Coarse versions of the water benchmarks, scored with the tolerances of REFERENCES.md.
 // Full-resolution figures are in docs/VALIDATION.md.
 #include <gtest/gtest.h>
-
-#include <cmath>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "apps/case/run_case.hpp"
@@ -54,13 +53,15 @@ TEST(HydrostaticTank, PressureProfileStaysHydrostaticFor10Seconds) {
   EXPECT_LT(max_between(s, "density_variation", 0.0, 10.0), 0.01);
   EXPECT_EQ(max_between(s, "escaped", 0.0, 10.0), 0.0);
   // No drift: the mean bottom pressure over the last two seconds is that of seconds 2-4.
-  const double early = mean_between(s, "p_bottom", 2.0, 4.0), late = mean_between(s, "p_bottom", 8.0, 10.0);
+  const double early = mean_between(s, "p_bottom", 2.0, 4.0),
+               late = mean_between(s, "p_bottom", 8.0, 10.0);
   EXPECT_LT(std::fabs(late - early), 0.01 * 1000 * 9.81 * 1.0);
   EXPECT_LT(std::fabs(out.results.at("volume_error")), 0.005);
 }
 
 TEST(HydrostaticTank, ThreeDimensionalTankToo) {
-  const auto out = run("hydrostatic_3d/hydrostatic_3d.yaml", {"particles.dx=0.0333333333333", "time.end=2"});
+  const auto out =
+      run("hydrostatic_3d/hydrostatic_3d.yaml", {"particles.dx=0.0333333333333", "time.end=2"});
   const auto& s = out.report.series;
   EXPECT_LT(max_between(s, "pressure_l2_error", 1.0, 2.0), 0.02);
   EXPECT_LT(max_between(s, "density_variation", 0.0, 2.0), 0.01);
@@ -70,7 +71,8 @@ TEST(HydrostaticTank, ThreeDimensionalTankToo) {
 // REFERENCES 2: Ritter's inviscid front Z = 1 + 2T bounds the front from above; mass is kept.
 TEST(DamBreak, FrontStaysBelowRitterAndMassIsKept) {
   // H/dx = 24: a = 0.5 m must be a whole number of spacings, so 25 is not possible.
-  const auto out = run("dam_break/dam_break.yaml", {"particles.dx=0.0416666666667", "time.end=0.6"});
+  const auto out =
+      run("dam_break/dam_break.yaml", {"particles.dx=0.0416666666667", "time.end=0.6"});
   const auto& s = out.report.series;
   const double time_scale = std::sqrt(2 * 9.81 / 0.5);
   for (std::size_t k = 0; k < s.t.size(); ++k) {
@@ -114,8 +116,9 @@ TEST(SheetPile, TwoLayerWallLevelsAgreeAtTheMassConservationLevel) {
 // Monaghan (1994) repulsive walls alone hold still water: no particle escapes, no volume lost.
 // (Their pressure field is poor next to the wall: no particles fill the kernel there.)
 TEST(RepulsiveWall, HoldsStillWater) {
-  const auto out = run("hydrostatic/hydrostatic.yaml", {"particles.dx=0.05", "time.end=3",
-                                                        "walls.0.model=repulsive", "walls.0.strength=50"});
+  const auto out =
+      run("hydrostatic/hydrostatic.yaml",
+          {"particles.dx=0.05", "time.end=3", "walls.0.model=repulsive", "walls.0.strength=50"});
   EXPECT_EQ(max_between(out.report.series, "escaped", 0.0, 3.0), 0.0);
   EXPECT_LT(std::fabs(out.results.at("volume_error")), 0.005);
   EXPECT_GT(out.results.at("level"), 0.9);  // it stands, it did not drain or splash out

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <map>
 #include <cctype>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -212,13 +212,15 @@ std::vector<bool> carved(const std::vector<Vec<D>>& fluid, const std::vector<Vec
 void reject_old_form(const Config& root) {
   for (const char* layer : {"water", "soil"})
     if (root.has(layer))
-      root.fail(layer, std::string("layers are listed under phases: now; write\n  phases:\n    - name: ") +
-                           layer + "\n      model: " + layer +
-                           "\n      ...  (the keys that were under " + layer + ":)");
+      root.fail(layer,
+                std::string("layers are listed under phases: now; write\n  phases:\n    - name: ") +
+                    layer + "\n      model: " + layer + "\n      ...  (the keys that were under " +
+                    layer + ":)");
   if (root.has("couplings") && root.node()["couplings"].IsMap())
-    root.fail("couplings",
-              "is a list now; write\n  couplings:\n    - model: seepage\n      between: [soil, water]\n"
-              "      law: {model: darcy, hydraulic_conductivity: ...}");
+    root.fail(
+        "couplings",
+        "is a list now; write\n  couplings:\n    - model: seepage\n      between: [soil, water]\n"
+        "      law: {model: darcy, hydraulic_conductivity: ...}");
 }
 
 // A wall's `holds`: the names of the layers it holds, each a phase of the case.
@@ -226,24 +228,27 @@ std::vector<std::string> held_layers(const Config& wc, const std::vector<std::st
   if (!wc.has("holds")) return {phases.front()};
   const YAML::Node n = wc.node()["holds"];
   if (n.IsScalar()) {
-    const std::string v = n.Scalar();
+    const std::string& v = n.Scalar();
     const std::string list = v == "soil_and_water" ? "[water, soil]" : "[" + v + "]";
     wc.fail("holds", "is a list of layer names now: holds: " + list);
   }
   const auto held = wc.words("holds");
-  if (held.empty()) wc.fail("holds", "names no layer; give the layers the wall holds, e.g. [water]");
+  if (held.empty())
+    wc.fail("holds", "names no layer; give the layers the wall holds, e.g. [water]");
   for (std::size_t k = 0; k < held.size(); ++k) {
     if (std::find(phases.begin(), phases.end(), held[k]) == phases.end())
-      wc.fail("holds", "no layer named '" + held[k] + "'" +
-                           [&] {
-                             const std::string near = closest_match(held[k], phases);
-                             return near.empty() ? std::string() : " (did you mean '" + near + "'?)";
-                           }() +
-                           "; the case's layers: " + [&] {
-                             std::string s;
-                             for (const auto& p : phases) s += (s.empty() ? "" : ", ") + p;
-                             return s;
-                           }());
+      wc.fail(
+          "holds", "no layer named '" + held[k] + "'" +
+                       [&] {
+                         const std::string near = closest_match(held[k], phases);
+                         return near.empty() ? std::string() : " (did you mean '" + near + "'?)";
+                       }() +
+                       "; the case's layers: " +
+                       [&] {
+                         std::string s;
+                         for (const auto& p : phases) s += (s.empty() ? "" : ", ") + p;
+                         return s;
+                       }());
     if (std::find(held.begin(), held.begin() + static_cast<long>(k), held[k]) !=
         held.begin() + static_cast<long>(k))
       wc.fail("holds", "names layer '" + held[k] + "' twice");
@@ -473,8 +478,9 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       for (int d = 0; d < D; ++d)
         overlap = overlap && a.lo[d] < b.hi[d] - 1e-9 * dx && b.lo[d] < a.hi[d] - 1e-9 * dx;
       if (overlap)
-        a.cfg.fail("min",
-                   "this block overlaps an earlier block: particles would sit on top of each other");
+        a.cfg.fail(
+            "min",
+            "this block overlaps an earlier block: particles would sit on top of each other");
     }
 
   // Each phase places what the walls left of its blocks, with its initial state.
@@ -487,7 +493,8 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     kept.reserve(e.placed.size());
     for (std::size_t i = 0; i < e.placed.size(); ++i)
       if (!drop[i]) kept.push_back(e.placed[i]);
-    if (kept.empty()) e.cfg.fail("blocks", "no particle of layer '" + e.name + "' is left outside the walls");
+    if (kept.empty())
+      e.cfg.fail("blocks", "no particle of layer '" + e.name + "' is left outside the walls");
     e.placed = {};
     e.phase->place(world, kept);
   }

@@ -135,6 +135,8 @@ std::string describe_models(const std::vector<std::string>& plugins) {
   Registries<2> r = builtin_registries<2>();
   for (const auto& lib : plugins) load_plugin<2>(resolve_plugin_path(lib, ""), r);
   describe(os, r.kernels);
+  describe(os, r.phases);
+  describe(os, r.couplings);
   describe(os, r.eos);
   describe(os, r.soil_models);
   describe(os, r.walls);

@@ -1,7 +1,7 @@
 #include "apps/case/strength_reduction.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>

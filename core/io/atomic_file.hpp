@@ -9,12 +9,16 @@
 
 namespace geosph {
 
-inline std::string temporary_name(const std::string& path) { return path + ".tmp"; }
+inline std::string temporary_name(const std::string& path) {
+  return path + ".tmp";
+}
 
 inline void commit_file(const std::string& path) {
   std::error_code ec;
   std::filesystem::rename(temporary_name(path), path, ec);
-  if (ec) throw std::runtime_error("cannot move " + temporary_name(path) + " to " + path + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot move " + temporary_name(path) + " to " + path + ": " +
+                             ec.message());
 }
 
 inline void write_text_atomically(const std::string& path, const std::string& text) {

@@ -1,8 +1,8 @@
 #include "core/io/vtk_writer.hpp"
 
+#include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
-#include <vtkCellArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -62,7 +62,8 @@ void write_vtp(const std::string& path, const ParticleSet<D>& layer) {
   vtkNew<vtkIdTypeArray> ids;
   ids->SetName("id");
   ids->SetNumberOfTuples(static_cast<vtkIdType>(layer.size()));
-  for (std::size_t i = 0; i < layer.size(); ++i) ids->SetValue(static_cast<vtkIdType>(i), layer.id[i]);
+  for (std::size_t i = 0; i < layer.size(); ++i)
+    ids->SetValue(static_cast<vtkIdType>(i), layer.id[i]);
   pd->GetPointData()->AddArray(ids);
   for (const auto& [name, f] : layer.scalars()) add_scalars(pd, name, f);
   for (const auto& [name, f] : layer.vectors()) add_vectors<D>(pd, name.c_str(), f);

@@ -14,7 +14,9 @@ void write_vtp(const std::string& path, const ParticleSet<D>& layer);
 class PvdCollection {
  public:
   explicit PvdCollection(std::string path) : path_(std::move(path)) {}
-  void add(double time, int part, const std::string& file) { entries_.push_back({time, part, file}); }
+  void add(double time, int part, const std::string& file) {
+    entries_.push_back({time, part, file});
+  }
   void write() const;  // rewrites the whole collection atomically
 
  private:

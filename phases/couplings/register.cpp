@@ -19,7 +19,6 @@ void register_couplings(CouplingRegistry<D>& r) {
 template void register_couplings<2>(CouplingRegistry<2>&);
 template void register_couplings<3>(CouplingRegistry<3>&);
 
-
 void register_seepage_laws(SeepageLawRegistry& r) {
   const std::vector<ParamSpec> darcy{
       {"hydraulic_conductivity", "m/s", NAN, 0.0, 1e300, "k of the soil (saturated)", true}};

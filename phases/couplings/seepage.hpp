@@ -55,7 +55,8 @@ class SeepageCoupling final : public Component<D> {
     std::vector<std::string> soil_fields = fields_of(soil, {"x", "v", "m", "rho"});
     for (std::size_t k : walls_) {
       at_soil.push_back(w.layers[k].name());
-      for (const auto& f : fields_of(w.layers[k].name(), {"x", "m", "rho"})) soil_fields.push_back(f);
+      for (const auto& f : fields_of(w.layers[k].name(), {"x", "m", "rho"}))
+        soil_fields.push_back(f);
     }
     std::vector<std::string> water_fields = fields_of(water, {"x", "v", "m", "rho", "p"});
     for (std::size_t k : water_walls_) {
@@ -63,11 +64,18 @@ class SeepageCoupling final : public Component<D> {
       for (const auto& f : fields_of(w.layers[k].name(), {"x", "m", "rho", "p"}))
         water_fields.push_back(f);
     }
-    return {{"seepage: porosity and drag at the water", water, at_soil, soil_fields,
-             fields_of(water, {"x"}), {water + "." + kPorosity, "seepage.water_drag"},
+    return {{"seepage: porosity and drag at the water",
+             water,
+             at_soil,
+             soil_fields,
+             fields_of(water, {"x"}),
+             {water + "." + kPorosity, "seepage.water_drag"},
              [this](World<D>& world) { water_side(world); }},
-            {"seepage: pore pressure, buoyancy and drag at the soil", soil, at_water,
-             water_fields, fields_of(soil, {"x", "rho"}),
+            {"seepage: pore pressure, buoyancy and drag at the soil",
+             soil,
+             at_water,
+             water_fields,
+             fields_of(soil, {"x", "rho"}),
              {soil + "." + kPorePressure, soil + ".a", "seepage.soil_drag"},
              [this](World<D>& world) { soil_side(world); }}};
   }

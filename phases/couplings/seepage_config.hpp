@@ -32,8 +32,8 @@ std::unique_ptr<SeepageCoupling<D>> make_seepage_coupling(const Config& c,
   const std::string soil_name = world.layers[soil->layer()].name();
   const std::string water_name = world.layers[water->layer()].name();
   if (soil->grain_density() <= 0.0)
-    c.fail("between", "a seepage coupling needs the porosity and grain_density of layer '" +
-                          soil_name + "'");
+    c.fail("between",
+           "a seepage coupling needs the porosity and grain_density of layer '" + soil_name + "'");
   const Config lc = c.child("law");
   const std::string model = lc.string("model", "darcy");
   if (!ctx.seepage_laws.contains(model)) lc.fail("model", ctx.seepage_laws.unknown_message(model));

@@ -43,7 +43,7 @@ struct SoilSetup {
   double grain_density = 0.0;  // rho_s, where the case gives a porosity (else 0)
   bool k0_initial = false;
   double k0 = 0.5;
-  double water_table = -1e300;        // m; below it the initial effective stress takes buoyancy
+  double water_table = -1e300;         // m; below it the initial effective stress takes buoyancy
   double pore_fluid_density = 1000.0;  // of the water that buoys it (a coupling sets it)
 };
 
@@ -109,8 +109,12 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   std::vector<Stage<D>> stages(const World<D>& w) override {
     const std::string me = w.layers[layer_].name();
     std::vector<Stage<D>> out;
-    out.push_back({"soil mean pressure and artificial stress", me, {}, {},
-                   fields_of(me, {"stress", "rho"}), fields_of(me, {"p", "artificial_stress"}),
+    out.push_back({"soil mean pressure and artificial stress",
+                   me,
+                   {},
+                   {},
+                   fields_of(me, {"stress", "rho"}),
+                   fields_of(me, {"p", "artificial_stress"}),
                    [this](World<D>& world) { pressure(world); }});
     std::vector<std::string> sources{me};
     std::vector<std::string> at_neighbours =
@@ -265,7 +269,7 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
       R[i].setZero();
       if (surely_compressive(sigma[i])) continue;  // most soil: no eigen-solve, R = 0
       Eigen::SelfAdjointEigenSolver<Mat3> es(sigma[i]);
-      const Eigen::Vector3d s = es.eigenvalues();
+      const Eigen::Vector3d& s = es.eigenvalues();
       Eigen::Vector3d r = Eigen::Vector3d::Zero();
       for (int k = 0; k < 3; ++k)
         if (s[k] > 0.0) r[k] = -p_.artificial_stress * s[k] / (L.rho[i] * L.rho[i]);

@@ -83,8 +83,13 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
     std::vector<std::string> own{"rho"};
     if (porous_) own.push_back(kPorosity);
     std::vector<Stage<D>> out;
-    out.push_back({"water pressure from the equation of state", me, {}, {}, fields_of(me, own),
-                   fields_of(me, {"p"}), [this](World<D>& world) { pressure(world); }});
+    out.push_back({"water pressure from the equation of state",
+                   me,
+                   {},
+                   {},
+                   fields_of(me, own),
+                   fields_of(me, {"p"}),
+                   [this](World<D>& world) { pressure(world); }});
     std::vector<std::string> sources{me};
     std::vector<std::string> at_neighbours = fields_of(me, {"x", "v", "m", "rho", "p"});
     if (porous_) at_neighbours.push_back(me + "." + kPorosity);

@@ -1,5 +1,6 @@
 // libFuzzer target for the case loader: any text must give a case or a ConfigError, never a
-// crash, a hang or another exception. Built with clang (-DGEOSPH_FUZZ=ON); see tests/fuzz/README.md.
+// crash, a hang or another exception. Built with clang (-DGEOSPH_FUZZ=ON); see
+// tests/fuzz/README.md.
 #include <cstddef>
 #include <cstdint>
 #include <string>
