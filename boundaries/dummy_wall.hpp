@@ -25,13 +25,15 @@ class DummyWall final : public Component<D> {
     const std::string wall = w.layers[wall_].name(), fluid = w.layers[fluid_].name();
     std::vector<std::string> at_fluid{"x", "p", "rho"};
     if (w.layers[fluid_].has_scalar(kPorosity)) at_fluid.push_back(kPorosity);
-    return {{"wall pressure from the fluid",
-             wall,
-             {fluid},
-             fields_of(fluid, at_fluid),
-             fields_of(wall, {"x", "normal"}),
-             fields_of(wall, {"p", "rho", "m"}),
-             [this](World<D>& world) { extrapolate(world); }}};
+    Stage<D> st{"wall pressure from the fluid",
+                wall,
+                {},
+                {},
+                fields_of(wall, {"x", "normal"}),
+                fields_of(wall, {"p", "rho", "m"}),
+                [this](World<D>& world) { extrapolate(world); }};
+    st.from(fluid, at_fluid);
+    return {std::move(st)};
   }
 
  private:

@@ -17,13 +17,15 @@ class StressWall final : public Component<D> {
 
   std::vector<Stage<D>> stages(const World<D>& w) override {
     const std::string wall = w.layers[wall_].name(), soil = w.layers[soil_].name();
-    return {{"wall stress from the soil",
-             wall,
-             {soil},
-             fields_of(soil, {"x", "stress", "rho"}),
-             fields_of(wall, {"x", "normal"}),
-             fields_of(wall, {"stress"}),
-             [this](World<D>& world) { extrapolate(world); }}};
+    Stage<D> st{"wall stress from the soil",
+                wall,
+                {},
+                {},
+                fields_of(wall, {"x", "normal"}),
+                fields_of(wall, {"stress"}),
+                [this](World<D>& world) { extrapolate(world); }};
+    st.from(soil, {"x", "stress", "rho"});
+    return {std::move(st)};
   }
 
  private:

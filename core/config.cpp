@@ -270,9 +270,7 @@ std::string Config::choice(const std::string& key, const std::string& fallback,
     if (a == v) return v;
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  const std::string near = closest_match(v, allowed);
-  fail(key, "'" + v + "' is not one of: " + list +
-                (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
+  fail(key, "'" + v + "' is not one of: " + list + did_you_mean(v, allowed));
 }
 
 std::vector<double> Config::numbers(const std::string& key, std::size_t count) const {

@@ -82,10 +82,8 @@ class Registry {
   const std::map<std::string, Entry>& entries() const { return entries_; }
 
   std::string unknown_message(const std::string& key) const {
-    std::string msg = "unknown " + family_ + " '" + key + "'";
-    const std::string near = closest_match(key, keys());
-    if (!near.empty()) msg += " (did you mean '" + near + "'?)";
-    msg += "; valid: ";
+    std::string msg =
+        "unknown " + family_ + " '" + key + "'" + did_you_mean(key, keys()) + "; valid: ";
     bool first = true;
     for (const auto& k : keys()) {
       msg += (first ? "" : ", ") + k;

@@ -7,11 +7,8 @@ namespace {
 std::string probe_name(const Config& c, const std::string& key,
                        const std::vector<std::string>& probes) {
   const std::string p = c.string(key);
-  if (std::find(probes.begin(), probes.end(), p) == probes.end()) {
-    const std::string near = closest_match(p, probes);
-    c.fail(key,
-           "no probe named '" + p + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
-  }
+  if (std::find(probes.begin(), probes.end(), p) == probes.end())
+    c.fail(key, "no probe named '" + p + "'" + did_you_mean(p, probes));
   return p;
 }
 

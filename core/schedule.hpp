@@ -93,13 +93,10 @@ Schedule<D> make_schedule(std::vector<Stage<D>> stages, const std::set<std::stri
   Schedule<D> s;
   // A field is fresh at neighbours once exchanged; a write makes it stale again.
   std::set<std::string> stale = moved;
-  std::map<std::string, std::size_t> written;
   for (std::size_t k : order) {
     std::vector<std::string> exchange;
     for (const auto& f : stages[k].neighbour_reads)
-      if (stale.count(f) && std::find(exchange.begin(), exchange.end(), f) == exchange.end())
-        exchange.push_back(f);
-    for (const auto& f : exchange) stale.erase(f);
+      if (stale.erase(f)) exchange.push_back(f);
     s.halo.push_back(exchange);
     for (const auto& f : stages[k].writes) stale.insert(f);
     s.stages.push_back(std::move(stages[k]));

@@ -21,6 +21,13 @@ struct Stage {
   std::vector<std::string> reads;            // "layer.field" read at the particle itself
   std::vector<std::string> writes;           // "layer.field" or "<component>.<scratch>"
   std::function<void(World<D>&)> run;
+
+  // The stage sums over the particles of `layer`, reading these of their fields.
+  Stage& from(const std::string& layer, const std::vector<std::string>& fields) {
+    sources.push_back(layer);
+    for (const auto& f : fields) neighbour_reads.push_back(layer + "." + f);
+    return *this;
+  }
 };
 
 // "layer.field" for each field of one layer.

@@ -36,4 +36,10 @@ inline std::string closest_match(const std::string& word, const std::vector<std:
   return best;
 }
 
+// " (did you mean 'x'?)" for the closest candidate, or "" when nothing is close.
+inline std::string did_you_mean(const std::string& word, const std::vector<std::string>& options) {
+  const std::string near = closest_match(word, options);
+  return near.empty() ? std::string() : " (did you mean '" + near + "'?)";
+}
+
 }  // namespace geosph

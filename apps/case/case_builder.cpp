@@ -172,8 +172,8 @@ void check_name(const Config& c, const std::string& key, const std::string& name
 // The wall points are binned by cell (0.75 dx) in a sorted key list, so memory follows the wall
 // count, not the domain (a grid of cells that small over a 1e6-particle tank would not).
 template <int D>
-std::vector<bool> carved(const std::vector<Vec<D>>& fluid, const std::vector<Vec<D>>& walls,
-                         double dx) {
+std::vector<bool> carved(const std::vector<PlacedParticle<D>>& fluid,
+                         const std::vector<Vec<D>>& walls, double dx) {
   std::vector<bool> drop(fluid.size(), false);
   if (walls.empty() || fluid.empty()) return drop;
   const double cell = 0.75 * dx, r2 = cell * cell;
@@ -194,7 +194,7 @@ std::vector<bool> carved(const std::vector<Vec<D>>& fluid, const std::vector<Vec
   std::sort(bins.begin(), bins.end());
   const long reach_z = D == 3 ? 1 : 0;
   for (std::size_t i = 0; i < fluid.size(); ++i) {
-    const auto c = cell_of(fluid[i]);
+    const auto c = cell_of(fluid[i].x);
     for (long dz = -reach_z; dz <= reach_z && !drop[i]; ++dz)
       for (long dy = -1; dy <= 1 && !drop[i]; ++dy)
         for (long dx_ = -1; dx_ <= 1 && !drop[i]; ++dx_) {
@@ -202,7 +202,7 @@ std::vector<bool> carved(const std::vector<Vec<D>>& fluid, const std::vector<Vec
           auto it =
               std::lower_bound(bins.begin(), bins.end(), std::make_pair(key, std::uint32_t{0}));
           for (; it != bins.end() && it->first == key; ++it)
-            if ((fluid[i] - walls[it->second]).squaredNorm() < r2) drop[i] = true;
+            if ((fluid[i].x - walls[it->second]).squaredNorm() < r2) drop[i] = true;
         }
   }
   return drop;
@@ -223,35 +223,35 @@ void reject_old_form(const Config& root) {
         "      law: {model: darcy, hydraulic_conductivity: ...}");
 }
 
-// A wall's `holds`: the names of the layers it holds, each a phase of the case.
-std::vector<std::string> held_layers(const Config& wc, const std::vector<std::string>& phases) {
-  if (!wc.has("holds")) return {phases.front()};
+// The index of the phase a key names, or an error naming the key.
+std::size_t phase_named(const Config& c, const std::string& key, const std::string& name,
+                        const std::vector<std::string>& phases, const std::string& more = {}) {
+  const auto it = std::find(phases.begin(), phases.end(), name);
+  if (it == phases.end())
+    c.fail(key, "no layer named '" + name + "'" + did_you_mean(name, phases) + more);
+  return static_cast<std::size_t>(it - phases.begin());
+}
+
+// A wall's `holds`: the phases it holds (indices), each named once.
+std::vector<std::size_t> held_layers(const Config& wc, const std::vector<std::string>& phases) {
+  if (!wc.has("holds")) return {0};
   const YAML::Node n = wc.node()["holds"];
   if (n.IsScalar()) {
     const std::string& v = n.Scalar();
     const std::string list = v == "soil_and_water" ? "[water, soil]" : "[" + v + "]";
     wc.fail("holds", "is a list of layer names now: holds: " + list);
   }
-  const auto held = wc.words("holds");
-  if (held.empty())
+  const auto words = wc.words("holds");
+  if (words.empty())
     wc.fail("holds", "names no layer; give the layers the wall holds, e.g. [water]");
-  for (std::size_t k = 0; k < held.size(); ++k) {
-    if (std::find(phases.begin(), phases.end(), held[k]) == phases.end())
-      wc.fail(
-          "holds", "no layer named '" + held[k] + "'" +
-                       [&] {
-                         const std::string near = closest_match(held[k], phases);
-                         return near.empty() ? std::string() : " (did you mean '" + near + "'?)";
-                       }() +
-                       "; the case's layers: " +
-                       [&] {
-                         std::string s;
-                         for (const auto& p : phases) s += (s.empty() ? "" : ", ") + p;
-                         return s;
-                       }());
-    if (std::find(held.begin(), held.begin() + static_cast<long>(k), held[k]) !=
-        held.begin() + static_cast<long>(k))
-      wc.fail("holds", "names layer '" + held[k] + "' twice");
+  std::string all;
+  for (const auto& p : phases) all += (all.empty() ? "" : ", ") + p;
+  std::vector<std::size_t> held;
+  for (const auto& w : words) {
+    const std::size_t k = phase_named(wc, "holds", w, phases, "; the case's layers: " + all);
+    if (std::find(held.begin(), held.end(), k) != held.end())
+      wc.fail("holds", "names layer '" + w + "' twice");
+    held.push_back(k);
   }
   return held;
 }
@@ -401,12 +401,11 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   // carves the blocks of those layers only: a screen that holds the soil lets the water through.
   struct Thin {
     std::string name;
-    std::vector<std::string> held;
+    std::vector<std::pair<std::string, std::size_t>> fluids;  // counter name, fluid layer
     std::vector<std::pair<Vec<2>, Vec<2>>> segments;
   };
   std::vector<Thin> thin_walls;
   std::vector<std::map<std::string, std::size_t>> wall_layers;
-  std::vector<std::unique_ptr<Component<D>>> wall_components;
   for (const auto& wc : root.list("walls")) {
     const std::string name = wc.string("name");
     check_name<D>(wc, "name", name);
@@ -415,14 +414,15 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     if (!reg.walls.contains(model)) wc.fail("model", reg.walls.unknown_message(model));
     const int layers = wc.integer("layers", 3, Range::closed(1, 20));
     const Geometry<D> geo = wall_geometry<D>(wc, dx, layers, max_particles);
-    const std::vector<std::string> held = held_layers(wc, names);
+    const std::vector<std::size_t> held = held_layers(wc, names);
     std::map<std::string, std::size_t> made;
+    Thin thin{name, {}, geo.segments};
     for (std::size_t k = 0; k < held.size(); ++k) {
-      const std::string layer_name = k == 0 ? name : name + "_" + held[k];
+      PhaseEntry& owner = phases[held[k]];
+      const std::string suffix = k == 0 ? "" : "_" + owner.name;
+      const std::string layer_name = name + suffix;
       if (k > 0 && !taken.insert(layer_name).second)
         wc.fail("name", "two layers named '" + layer_name + "'");
-      PhaseEntry& owner = phases[static_cast<std::size_t>(
-          std::find(names.begin(), names.end(), held[k]) - names.begin())];
       const std::size_t l = world.add_layer(layer_name, false);
       auto& L = world.layers[l];
       L.add_vector("normal");
@@ -434,14 +434,15 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       }
       WallContext<D> ctx{sim, l, owner.phase->fluid(), owner.phase->solid(), dx};
       reg.walls.create(model, wc, ctx);
-      made[held[k]] = l;
+      made[owner.name] = l;
+      // A thin wall counts the particles of the fluids it holds that cross it.
+      if (owner.phase->fluid())
+        thin.fluids.emplace_back(name + suffix + "_crossings", owner.phase->layer());
     }
     wc.done();
     wall_layers.push_back(made);
-    if (!geo.segments.empty()) thin_walls.push_back({name, held, geo.segments});
+    if (!geo.segments.empty()) thin_walls.push_back(std::move(thin));
   }
-  // The walls' components run first in the component list, as they were made.
-  std::swap(wall_components, sim.components);
 
   // Couplings: each joins the layers it names; those it lets overlap may share space.
   std::vector<std::unique_ptr<Component<D>>> couplings;
@@ -453,13 +454,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     CouplingContext<D> ctx{world, {}, wall_layers, reg.seepage_laws};
     std::vector<std::size_t> joined;
     for (const auto& layer : cc.words("between")) {
-      const auto it = std::find(names.begin(), names.end(), layer);
-      if (it == names.end()) {
-        const std::string near = closest_match(layer, names);
-        cc.fail("between", "no layer named '" + layer + "'" +
-                               (near.empty() ? "" : " (did you mean '" + near + "'?)"));
-      }
-      joined.push_back(static_cast<std::size_t>(it - names.begin()));
+      joined.push_back(phase_named(cc, "between", layer, names));
       ctx.between.push_back(phases[joined.back()].phase.get());
     }
     couplings.push_back(reg.couplings.create(model, cc, ctx));
@@ -485,35 +480,26 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
 
   // Each phase places what the walls left of its blocks, with its initial state.
   for (auto& e : phases) {
-    std::vector<Vec<D>> xs;
-    xs.reserve(e.placed.size());
-    for (const auto& p : e.placed) xs.push_back(p.x);
-    const auto drop = carved<D>(xs, e.wall_points, dx);
-    std::vector<PlacedParticle<D>> kept;
-    kept.reserve(e.placed.size());
+    const auto drop = carved<D>(e.placed, e.wall_points, dx);
+    std::size_t kept = 0;
     for (std::size_t i = 0; i < e.placed.size(); ++i)
-      if (!drop[i]) kept.push_back(e.placed[i]);
-    if (kept.empty())
+      if (!drop[i]) e.placed[kept++] = e.placed[i];
+    if (kept == 0)
       e.cfg.fail("blocks", "no particle of layer '" + e.name + "' is left outside the walls");
+    e.placed.resize(kept);
+    e.phase->place(world, e.placed);
     e.placed = {};
-    e.phase->place(world, kept);
   }
-  for (auto& c : wall_components) sim.components.push_back(std::move(c));
+  // The walls' components are first in the list (their factories added them), then the
+  // couplings, the phases and the crossing monitors of thin walls (a leak through a sheet pile).
   for (auto& c : couplings) sim.components.push_back(std::move(c));
   for (auto& e : phases) sim.components.push_back(std::move(e.phase));
-  // Thin walls count the fluid particles that cross them (a leak through a sheet pile).
   if constexpr (D == 2) {
     for (const auto& t : thin_walls)
-      for (std::size_t k = 0; k < t.held.size(); ++k) {
-        const std::size_t l = world.layer_index(t.held[k]);
-        bool fluid = false;
-        for (const auto& c : sim.components)
-          if (auto* p = dynamic_cast<Phase<D>*>(c.get()); p && p->layer() == l) fluid = p->fluid();
-        if (!fluid) continue;
-        auto mon = std::make_unique<CrossingMonitor>(t.name, l, t.segments);
+      for (const auto& [counter, layer] : t.fluids) {
+        auto mon = std::make_unique<CrossingMonitor>(t.name, layer, t.segments);
         const CrossingMonitor* m = mon.get();
-        cs->counters.push_back({t.name + (k == 0 ? "" : "_" + t.held[k]) + "_crossings",
-                                [m] { return static_cast<double>(m->crossings()); }});
+        cs->counters.push_back({counter, [m] { return static_cast<double>(m->crossings()); }});
         sim.components.push_back(std::move(mon));
       }
   }

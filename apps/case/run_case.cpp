@@ -80,12 +80,9 @@ CaseOutcome run_dim(const Config& root, const CaseRequest& rq) {
 namespace {
 template <int D>
 std::string stages_of(const Config& root) {
-  auto cs = build_case<D>(root, case_registries<D>(root, builtin_registries<D>()));
-  try {
-    return describe(cs->sim.schedule());
-  } catch (const ScheduleError& e) {
-    throw ConfigError(root.file() + ": the step's stages cannot be ordered: " + e.what());
-  }
+  // build_case has ordered the stages already (an error there is a case error).
+  return describe(
+      build_case<D>(root, case_registries<D>(root, builtin_registries<D>()))->sim.schedule());
 }
 }  // namespace
 

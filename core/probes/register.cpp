@@ -9,9 +9,7 @@ std::size_t probe_layer(const Config& c, const World<D>& w) {
   if (!w.has_layer(name)) {
     std::vector<std::string> names;
     for (const auto& l : w.layers) names.push_back(l.name());
-    const std::string near = closest_match(name, names);
-    c.fail("layer", "no layer named '" + name + "'" +
-                        (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    c.fail("layer", "no layer named '" + name + "'" + did_you_mean(name, names));
   }
   return w.layer_index(name);
 }
@@ -157,10 +155,8 @@ void register_probes(ProbeRegistry<D>& r) {
           for (const auto& [n, f] : L.scalars()) names.push_back(n);
           std::string list;
           for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-          const std::string near = closest_match(field, names);
           c.fail("field", "layer '" + c.string("layer") + "' has no scalar field '" + field + "'" +
-                              (near.empty() ? "" : " (did you mean '" + near + "'?)") +
-                              "; fields: " + list);
+                              did_you_mean(field, names) + "; fields: " + list);
         }
         const Vec<D> lo =
             c.vec<D>("min", Vec<D>::Constant(-std::numeric_limits<double>::infinity()));

@@ -51,33 +51,25 @@ class SeepageCoupling final : public Component<D> {
 
   std::vector<Stage<D>> stages(const World<D>& w) override {
     const std::string soil = w.layers[soil_].name(), water = w.layers[water_].name();
-    std::vector<std::string> at_soil{soil}, at_water{water};
-    std::vector<std::string> soil_fields = fields_of(soil, {"x", "v", "m", "rho"});
-    for (std::size_t k : walls_) {
-      at_soil.push_back(w.layers[k].name());
-      for (const auto& f : fields_of(w.layers[k].name(), {"x", "m", "rho"}))
-        soil_fields.push_back(f);
-    }
-    std::vector<std::string> water_fields = fields_of(water, {"x", "v", "m", "rho", "p"});
-    for (std::size_t k : water_walls_) {
-      at_water.push_back(w.layers[k].name());
-      for (const auto& f : fields_of(w.layers[k].name(), {"x", "m", "rho", "p"}))
-        water_fields.push_back(f);
-    }
-    return {{"seepage: porosity and drag at the water",
-             water,
-             at_soil,
-             soil_fields,
-             fields_of(water, {"x"}),
-             {water + "." + kPorosity, "seepage.water_drag"},
-             [this](World<D>& world) { water_side(world); }},
-            {"seepage: pore pressure, buoyancy and drag at the soil",
-             soil,
-             at_water,
-             water_fields,
-             fields_of(soil, {"x", "rho"}),
-             {soil + "." + kPorePressure, soil + ".a", "seepage.soil_drag"},
-             [this](World<D>& world) { soil_side(world); }}};
+    Stage<D> at_water{"seepage: porosity and drag at the water",
+                      water,
+                      {},
+                      {},
+                      fields_of(water, {"x"}),
+                      {water + "." + kPorosity, "seepage.water_drag"},
+                      [this](World<D>& world) { water_side(world); }};
+    at_water.from(soil, {"x", "v", "m", "rho"});
+    for (std::size_t k : walls_) at_water.from(w.layers[k].name(), {"x", "m", "rho"});
+    Stage<D> at_soil{"seepage: pore pressure, buoyancy and drag at the soil",
+                     soil,
+                     {},
+                     {},
+                     fields_of(soil, {"x", "rho"}),
+                     {soil + "." + kPorePressure, soil + ".a", "seepage.soil_drag"},
+                     [this](World<D>& world) { soil_side(world); }};
+    at_soil.from(water, {"x", "v", "m", "rho", "p"});
+    for (std::size_t k : water_walls_) at_soil.from(w.layers[k].name(), {"x", "m", "rho", "p"});
+    return {std::move(at_water), std::move(at_soil)};
   }
 
   // The water, built at its intrinsic density, takes its partial density n rho_w from the

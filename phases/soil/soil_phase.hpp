@@ -116,20 +116,20 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
                    fields_of(me, {"stress", "rho"}),
                    fields_of(me, {"p", "artificial_stress"}),
                    [this](World<D>& world) { pressure(world); }});
-    std::vector<std::string> sources{me};
-    std::vector<std::string> at_neighbours =
-        fields_of(me, {"x", "v", "m", "rho", "stress", "artificial_stress"});
+    Stage<D> rates_stage{"soil rates: continuity, momentum, velocity gradient",
+                         me,
+                         {},
+                         {},
+                         fields_of(me, {"stress", "artificial_stress"}),
+                         fields_of(me, {"a", "drho", "velocity_gradient"}),
+                         [this](World<D>& world) { rates(world); }};
+    rates_stage.from(me, {"x", "v", "m", "rho", "stress", "artificial_stress"});
     for (const auto& wall : walls_) {
-      const std::string name = w.layers[wall.layer].name();
-      sources.push_back(name);
-      for (const auto& f : fields_of(name, {"x", "v", "m", "rho", "stress"}))
-        at_neighbours.push_back(f);
-      if (wall.free_slip) at_neighbours.push_back(name + ".normal");
+      std::vector<std::string> at_wall{"x", "v", "m", "rho", "stress"};
+      if (wall.free_slip) at_wall.push_back("normal");
+      rates_stage.from(w.layers[wall.layer].name(), at_wall);
     }
-    out.push_back({"soil rates: continuity, momentum, velocity gradient", me, sources,
-                   at_neighbours, fields_of(me, {"stress", "artificial_stress"}),
-                   fields_of(me, {"a", "drho", "velocity_gradient"}),
-                   [this](World<D>& world) { rates(world); }});
+    out.push_back(std::move(rates_stage));
     return out;
   }
 

@@ -52,7 +52,6 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
   void add_repulsive_wall(const RepulsiveWall& w) override { repulsive_.push_back(w); }
   FluidLayer* fluid() override { return this; }
   double wall_density() const override { return eos_->reference_density(); }
-  bool porous() const { return porous_; }
 
   // At rest or at the block's velocity; the density in hydrostatic balance below the block's top
   // when asked, the mass of a lattice cell at that density.
@@ -90,21 +89,20 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
                    fields_of(me, own),
                    fields_of(me, {"p"}),
                    [this](World<D>& world) { pressure(world); }});
-    std::vector<std::string> sources{me};
-    std::vector<std::string> at_neighbours = fields_of(me, {"x", "v", "m", "rho", "p"});
-    if (porous_) at_neighbours.push_back(me + "." + kPorosity);
-    for (std::size_t k : dummy_walls_) {
-      const std::string wall = w.layers[k].name();
-      sources.push_back(wall);
-      for (const auto& f : fields_of(wall, {"x", "v", "m", "rho", "p"})) at_neighbours.push_back(f);
-    }
-    for (const auto& r : repulsive_) {
-      sources.push_back(w.layers[r.layer].name());
-      at_neighbours.push_back(w.layers[r.layer].name() + ".x");
-    }
-    out.push_back({"water rates: continuity, momentum, XSPH", me, sources, at_neighbours,
-                   fields_of(me, own), fields_of(me, {"a", "drho", kXsphVelocity}),
-                   [this](World<D>& world) { rates(world); }});
+    Stage<D> rates_stage{"water rates: continuity, momentum, XSPH",
+                         me,
+                         {},
+                         {},
+                         fields_of(me, own),
+                         fields_of(me, {"a", "drho", kXsphVelocity}),
+                         [this](World<D>& world) { rates(world); }};
+    std::vector<std::string> at_water{"x", "v", "m", "rho", "p"};
+    if (porous_) at_water.push_back(kPorosity);
+    rates_stage.from(me, at_water);
+    for (std::size_t k : dummy_walls_)
+      rates_stage.from(w.layers[k].name(), {"x", "v", "m", "rho", "p"});
+    for (const auto& r : repulsive_) rates_stage.from(w.layers[r.layer].name(), {"x"});
+    out.push_back(std::move(rates_stage));
     return out;
   }
 
