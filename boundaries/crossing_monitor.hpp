@@ -22,14 +22,14 @@ class CrossingMonitor final : public Component<2> {
   long crossings() const { return crossings_; }
   const std::string& wall() const { return wall_; }
 
-  void before_drift(World<2>& w) override {
+  void before_step(World<2>& w) override {
     auto& L = w.layers[fluid_];
     L.add_vector("x_before_step");
     auto& prev = L.vector("x_before_step");
     std::copy(L.x.begin(), L.x.end(), prev.begin());
   }
 
-  void after_drift(World<2>& w) override {
+  void after_step(World<2>& w) override {
     const auto& L = w.layers[fluid_];
     const auto& prev = L.vector("x_before_step");
     long count = 0;

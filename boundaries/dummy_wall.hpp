@@ -48,7 +48,7 @@ class DummyWall final : public Component<D> {
     // Pore water carries n rho_w: the head over the gap needs the intrinsic rho_w.
     const double* porosity = F.has_scalar(kPorosity) ? F.scalar(kPorosity).data() : nullptr;
     Extrapolate ex{W, W.vector("normal"), W.scalar("volume"), porosity, w.gravity, eos_};
-    std::vector<Source<D>> src{{fluid_, &F, 0}};
+    std::vector<Source<D>> src{{fluid_, &F}};
     run_interaction<D>(w.neighbours, wall_, W, src, w.kernel, ex);
   }
 

@@ -33,7 +33,7 @@ class StressWall final : public Component<D> {
     auto& W = w.layers[wall_];
     const auto& S = w.layers[soil_];
     Extrapolate ex{W.tensor("stress"), W.vector("normal"), S.tensor("stress"), w.gravity};
-    run_interaction<D>(w.neighbours, wall_, W, {{soil_, &S, 0}}, w.kernel, ex);
+    run_interaction<D>(w.neighbours, wall_, W, {{soil_, &S}}, w.kernel, ex);
   }
 
   struct Extrapolate {

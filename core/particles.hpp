@@ -32,8 +32,12 @@ class ParticleSet {
   // kXsphVelocity, carried only by layers that use it.)
   std::vector<Vec<D>> x, v, a;          // position, velocity, acceleration
   std::vector<double> m, rho, drho, p;  // mass, density, its rate, pressure
-  std::vector<std::int64_t> id;
+  std::vector<std::int64_t> id;         // unique in the layer for the whole run: never reused
   std::size_t halo_count = 0;
+
+  // The id the next appended particle gets (kept through checkpoints).
+  std::int64_t next_id() const { return next_id_; }
+  void set_next_id(std::int64_t n) { next_id_ = n; }
 
   // Named extra fields a law or a boundary declares; look them up once, outside pair loops.
   std::vector<double>& scalar(const std::string& key) { return get(scalars_, key); }
@@ -70,7 +74,7 @@ class ParticleSet {
     rho.push_back(density);
     drho.push_back(0.0);
     p.push_back(0.0);
-    id.push_back(static_cast<std::int64_t>(id.size()));
+    id.push_back(next_id_++);
     for (auto& [k, f] : scalars_) f.push_back(0.0);
     for (auto& [k, f] : vectors_) f.push_back(Vec<D>::Zero());
     for (auto& [k, f] : tensors_) f.push_back(Mat3::Zero());
@@ -170,6 +174,7 @@ class ParticleSet {
   std::map<std::string, std::vector<Vec<D>>> vectors_;
   std::map<std::string, std::vector<Mat3>> tensors_;
   std::vector<std::uint64_t> scratch_;  // one word per particle, reused by every reorder
+  std::int64_t next_id_ = 0;
 };
 
 }  // namespace geosph

@@ -11,21 +11,14 @@
 
 namespace geosph {
 
-// One particle placed from a block: where, how fast, and the height of the block's surface
-// above it (its top, or the ground profile).
-template <int D>
-struct PlacedParticle {
-  Vec<D> x, v;
-  double top;
-};
-
 template <int D>
 class Phase : public Component<D> {
  public:
   virtual std::size_t layer() const = 0;
   // Density of the wall particles that hold this layer.
   virtual double wall_density() const = 0;
-  // Appends the placed particles to the layer, each with its initial state.
+  // Appends the placed particles to the layer, each with its initial state (at the start and
+  // for particles that enter during a run).
   virtual void place(World<D>& w, const std::vector<PlacedParticle<D>>& particles) = 0;
   // What walls may know of the layer: a fluid (pressure) or a solid (stress); null otherwise.
   virtual FluidLayer* fluid() { return nullptr; }

@@ -1,9 +1,9 @@
-// The step loop: Verlet time stepping (as in DualSPHysics) over all moving layers, one rate
-// evaluation per step with x, v and rho at the same time level, an Euler step every
-// `verlet_reset` steps so the two interleaved Verlet sequences stay coupled, adaptive dt from
+// The step loop: a time scheme (core/schemes/, Verlet by default) moves every time level of
+// every moving layer from rates evaluated with x, v and rho at the same level; adaptive dt from
 // every component, particles re-sorted by cell every few steps.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -13,8 +13,11 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/integrator.hpp"
 #include "core/parallel.hpp"
+#include "core/phase.hpp"
 #include "core/schedule.hpp"
+#include "core/schemes/verlet.hpp"
 #include "core/world.hpp"
 
 namespace geosph {
@@ -29,7 +32,6 @@ struct StepControl {
   double dt_max = 1e-2;
   double dt_min = 1e-9;  // a step below this means the run has blown up
   int sort_interval = 25;
-  int verlet_reset = 40;
   bool check_domain = false;
   std::vector<double> domain_min, domain_max;  // D numbers each when check_domain
 };
@@ -40,17 +42,15 @@ class Simulation {
   World<D> world;
   std::vector<std::unique_ptr<Component<D>>> components;
   StepControl control;
+  std::unique_ptr<TimeScheme<D>> scheme = std::make_unique<VerletScheme<D>>(40);
 
-  // Rates and dt at t = 0, so the first half kick has something to use.
+  Simulation() = default;
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Rates and dt at t = 0, so the first step has something to use.
   void initialize() {
-    for (std::size_t l = 0; l < world.layers.size(); ++l) {
-      if (!world.integrated[l]) continue;
-      auto& L = world.layers[l];
-      L.add_vector("velocity_previous");
-      L.add_scalar("density_previous");
-      L.vector("velocity_previous") = L.v;
-      L.scalar("density_previous") = L.rho;
-    }
+    integrator_.start();
     sort_layers(true);
     for (auto& c : components) c->start(world);
     evaluate_rates();
@@ -80,14 +80,51 @@ class Simulation {
     return *schedule_;
   }
 
+  const Integrator<D>& integrator() const { return integrator_; }
+
+  // Removes, then adds: each new particle placed by its layer's phase, finished by every
+  // component (couplings), then its previous time levels set. Ids are never reused.
+  void change_particles(const ParticleChanges<D>& ch) {
+    for (std::size_t l = 0; l < world.layers.size(); ++l) {
+      if (ch.removals(l).empty()) continue;
+      auto& L = world.layers[l];
+      std::vector<bool> drop(L.size(), false);
+      for (std::size_t i : ch.removals(l)) drop.at(i) = true;
+      L.remove(drop);
+    }
+    std::vector<std::size_t> first(world.layers.size(), 0);
+    std::vector<bool> grew(world.layers.size(), false);
+    for (std::size_t l = 0; l < world.layers.size(); ++l) {
+      if (ch.additions(l).empty()) continue;
+      Phase<D>* phase = nullptr;
+      for (auto& c : components)
+        if (auto* p = dynamic_cast<Phase<D>*>(c.get()); p && p->layer() == l) phase = p;
+      if (!phase || !world.integrated[l])
+        throw std::logic_error("particles added to layer '" + world.layers[l].name() +
+                               "', which no phase moves");
+      first[l] = world.layers[l].size();
+      grew[l] = true;
+      phase->place(world, ch.additions(l));
+    }
+    if (std::find(grew.begin(), grew.end(), true) == grew.end()) return;
+    world.rebuild_neighbours();
+    for (std::size_t l = 0; l < world.layers.size(); ++l) {
+      if (!grew[l]) continue;
+      for (auto& c : components) c->added(world, l, first[l]);
+      integrator_.start_particles(l, first[l]);  // of the finished values
+    }
+  }
+
   void step() {
     const double dt = world.dt;
-    world.euler_step = world.step % static_cast<std::size_t>(control.verlet_reset) == 0;
-    for (auto& c : components) c->before_drift(world);
-    advance(dt, world.euler_step);
-    for (auto& c : components) c->after_drift(world);
+    for (auto& c : components) c->before_step(world);
+    scheme->step(integrator_, dt);
+    for (auto& c : components) c->after_step(world);
     world.t += dt;
     ++world.step;
+    changes_.reset(world.layers.size());
+    for (auto& c : components) c->exchange(world, changes_);
+    if (!changes_.empty()) change_particles(changes_);
     check_state();
     sort_layers(world.step % static_cast<std::size_t>(control.sort_interval) == 0);
     evaluate_rates();
@@ -96,6 +133,8 @@ class Simulation {
 
  private:
   std::optional<Schedule<D>> schedule_;
+  ParticleChanges<D> changes_;
+  Integrator<D> integrator_{world, components, [this] { evaluate_rates(); }};
 
   void evaluate_rates() {
     for (std::size_t l = 0; l < world.layers.size(); ++l) {
@@ -120,32 +159,6 @@ class Simulation {
     for (std::size_t l = 0; l < world.layers.size(); ++l)
       world.layers[l].permute(world.neighbours.cell_order(l));
     world.rebuild_neighbours();
-  }
-
-  // x_{n+1} = x_n + dt (v_n + v_xsph) + dt^2/2 a_n; v_{n+1} = v_{n-1} + 2 dt a_n (Euler: v_n + dt
-  // a_n).
-  void advance(double dt, bool euler) {
-    for (std::size_t l = 0; l < world.layers.size(); ++l) {
-      if (!world.integrated[l]) continue;
-      auto& L = world.layers[l];
-      auto& v_prev = L.vector("velocity_previous");
-      auto& rho_prev = L.scalar("density_previous");
-      const auto* xsph_field = L.find_vector(kXsphVelocity);
-      const Vec<D>* xsph = xsph_field ? xsph_field->data() : nullptr;
-      const double half_dt2 = 0.5 * dt * dt;
-      const double step_v = euler ? dt : 2.0 * dt;
-      const long n = static_cast<long>(L.owned());
-#pragma omp parallel for schedule(static)
-      for (long i = 0; i < n; ++i) {
-        L.x[i] += dt * (xsph ? Vec<D>(L.v[i] + xsph[i]) : L.v[i]) + half_dt2 * L.a[i];
-        const Vec<D> v_base = euler ? L.v[i] : v_prev[i];
-        const double rho_base = euler ? L.rho[i] : rho_prev[i];
-        v_prev[i] = L.v[i];
-        rho_prev[i] = L.rho[i];
-        L.v[i] = v_base + step_v * L.a[i];
-        L.rho[i] = rho_base + step_v * L.drho[i];
-      }
-    }
   }
 
   double next_dt() const {

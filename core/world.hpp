@@ -10,8 +10,10 @@
 
 #include "core/kernel.hpp"
 #include "core/neighbours.hpp"
+#include "core/particle_changes.hpp"
 #include "core/particles.hpp"
 #include "core/stage.hpp"
+#include "core/time_level.hpp"
 
 namespace geosph {
 
@@ -29,7 +31,6 @@ struct World {
   double dx = 0.0;  // initial particle spacing
   double t = 0.0, dt = 0.0;
   std::size_t step = 0;
-  bool euler_step = true;  // this step restarts the Verlet sequence (fields stepped like rho)
 
   std::size_t add_layer(const std::string& name, bool moves) {
     for (const auto& l : layers)
@@ -68,9 +69,20 @@ class Component {
   // Once, after the first neighbour search of a new run (not on a restart): state that needs
   // the neighbours of the initial configuration.
   virtual void start(World<D>&) {}
-  // Before and after positions move (monitors, constraints).
-  virtual void before_drift(World<D>&) {}
-  virtual void after_drift(World<D>&) {}
+  // The fields it integrates in time beyond x, v and rho (core/integrator.hpp steps them).
+  virtual std::vector<TimeLevel> time_levels(const World<D>&) const { return {}; }
+  // The coming velocity update, before it runs: the hook for implicit corrections (a drag).
+  virtual void implicit_velocity(World<D>&, const VelocityUpdate<D>&) {}
+  // After each update of the integrated fields (a law's return to its yield surface).
+  virtual void after_advance(World<D>&) {}
+  // Between steps, before the rates of the new state: particles to add or remove.
+  virtual void exchange(const World<D>&, ParticleChanges<D>&) {}
+  // After particles were added to `layer` (indices [first, size), neighbours rebuilt), once their
+  // phase placed them: what a coupling sets on them (the partial density of pore water).
+  virtual void added(World<D>&, std::size_t /*layer*/, std::size_t /*first*/) {}
+  // Before a step moves any particle and after it has moved them all (monitors, displacement).
+  virtual void before_step(World<D>&) {}
+  virtual void after_step(World<D>&) {}
   // State kept outside particle fields, for checkpoints and restarts.
   virtual void save_state(StateMap&) const {}
   virtual void load_state(const StateMap&) {}

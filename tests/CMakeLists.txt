@@ -45,3 +45,5 @@ add_dependencies(test_plugins geosph geosph_test_von_mises geosph_test_not_a_plu
 geosph_test(test_strength_reduction unit)
 geosph_test(test_probes unit)
 geosph_test(test_schedule unit)
+geosph_test(test_integrator unit)
+geosph_test(test_particle_changes unit)

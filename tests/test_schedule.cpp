@@ -104,7 +104,7 @@ class LinearDrag final : public Component<D> {
         if (a.w > 0.0) self.a[i] += rate * (a.vw / a.w - self.v[i]);
       }
     } pairs{w.layers[dst_], rate_};
-    run_interaction<D>(w.neighbours, dst_, w.layers[dst_], {{src_, &w.layers[src_], 0}}, w.kernel,
+    run_interaction<D>(w.neighbours, dst_, w.layers[dst_], {{src_, &w.layers[src_]}}, w.kernel,
                        pairs);
   }
   std::size_t dst_, src_;

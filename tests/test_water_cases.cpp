@@ -69,10 +69,13 @@ TEST(HydrostaticTank, ThreeDimensionalTankToo) {
 }
 
 // REFERENCES 2: Ritter's inviscid front Z = 1 + 2T bounds the front from above; mass is kept.
-TEST(DamBreak, FrontStaysBelowRitterAndMassIsKept) {
+// Each time scheme meets it.
+class DamBreak : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(DamBreak, FrontStaysBelowRitterAndMassIsKept) {
   // H/dx = 24: a = 0.5 m must be a whole number of spacings, so 25 is not possible.
-  const auto out =
-      run("dam_break/dam_break.yaml", {"particles.dx=0.0416666666667", "time.end=0.6"});
+  const auto out = run("dam_break/dam_break.yaml", {"particles.dx=0.0416666666667", "time.end=0.6",
+                                                    std::string("time.scheme=") + GetParam()});
   const auto& s = out.report.series;
   const double time_scale = std::sqrt(2 * 9.81 / 0.5);
   for (std::size_t k = 0; k < s.t.size(); ++k) {
@@ -87,10 +90,12 @@ TEST(DamBreak, FrontStaysBelowRitterAndMassIsKept) {
   EXPECT_EQ(out.results.at("escaped"), 0.0);
 }
 
+INSTANTIATE_TEST_SUITE_P(TimeSchemes, DamBreak, ::testing::Values("verlet", "symplectic"));
+
 // The gate: RMS of dZ/Z < 10 % for T < 3 at H/dx = 50 against Martin & Moyce. The model
 // gives 12.3 % (and 13.7 % at H/dx = 100): a recorded red in docs/VALIDATION.md, run on demand
 // with --gtest_also_run_disabled_tests until the physics closes the gap.
-TEST(DamBreak, DISABLED_MartinMoyceFrontWithinTenPercentAtH50) {
+TEST(DamBreakFull, DISABLED_MartinMoyceFrontWithinTenPercentAtH50) {
   const auto out = run("dam_break/dam_break.yaml", {"time.end=0.5"});
   EXPECT_LT(out.results.at("front_rms_T_below_3"), 0.10);
 }

@@ -293,8 +293,10 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   sim.control.dt_max = tc.number("dt_max", 1e-2, Range::positive());
   sim.control.dt_min = tc.number("dt_min", 1e-9, Range::positive());
   sim.control.sort_interval = tc.integer("sort_interval", 25, Range::closed(1, 1e6));
-  // Steps between the Euler steps that couple the two Verlet sequences (1: Euler throughout).
-  sim.control.verlet_reset = tc.integer("verlet_reset", 40, Range::closed(1, 1e6));
+  const std::string scheme = tc.string("scheme", "verlet");
+  if (!reg.time_schemes.contains(scheme))
+    tc.fail("scheme", reg.time_schemes.unknown_message(scheme));
+  sim.scheme = reg.time_schemes.create(scheme, tc);
   tc.done();
 
   if (root.has("domain")) {

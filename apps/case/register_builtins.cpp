@@ -5,6 +5,7 @@ namespace geosph {
 template <int D>
 void register_builtins(Registries<D>& r) {
   register_kernels<D>(r.kernels);
+  register_time_schemes<D>(r.time_schemes);
   register_phases<D>(r.phases);
   register_couplings<D>(r.couplings);
   register_equations_of_state(r.eos);

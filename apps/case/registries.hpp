@@ -7,6 +7,7 @@
 #include "core/kernel_registry.hpp"
 #include "core/probes/probe.hpp"
 #include "core/results.hpp"
+#include "core/schemes/register.hpp"
 #include "phases/couplings/coupling_model.hpp"
 #include "phases/couplings/seepage_law.hpp"
 #include "phases/phase_model.hpp"
@@ -16,6 +17,7 @@ namespace geosph {
 template <int D>
 struct Registries {
   KernelRegistry<D> kernels{"kernel"};
+  TimeSchemeRegistry<D> time_schemes{"time scheme"};
   PhaseRegistry<D> phases{"phase model"};
   CouplingRegistry<D> couplings{"coupling model"};
   EosRegistry eos{"equation of state"};

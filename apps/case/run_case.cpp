@@ -81,8 +81,11 @@ namespace {
 template <int D>
 std::string stages_of(const Config& root) {
   // build_case has ordered the stages already (an error there is a case error).
-  return describe(
-      build_case<D>(root, case_registries<D>(root, builtin_registries<D>()))->sim.schedule());
+  auto cs = build_case<D>(root, case_registries<D>(root, builtin_registries<D>()));
+  std::string out = describe(cs->sim.schedule());
+  out += "time scheme: " + cs->sim.scheme->name() + "; the time levels it steps:\n";
+  for (const auto& line : cs->sim.integrator().describe()) out += "   " + line + "\n";
+  return out;
 }
 }  // namespace
 
@@ -132,6 +135,7 @@ std::string describe_models(const std::vector<std::string>& plugins) {
   Registries<2> r = builtin_registries<2>();
   for (const auto& lib : plugins) load_plugin<2>(resolve_plugin_path(lib, ""), r);
   describe(os, r.kernels);
+  describe(os, r.time_schemes);
   describe(os, r.phases);
   describe(os, r.couplings);
   describe(os, r.eos);

@@ -37,7 +37,8 @@ class SoilModel {
   virtual std::vector<std::string> state_variables() const { return {}; }
   // Stress rate (Jaumann part included) and state-variable rates at the current stress.
   virtual void rates(const SoilPoints& points, const SoilPointRates& out) const = 0;
-  // Returns stresses that an explicit step left outside the admissible set (yield surface).
+  // Returns stresses that an explicit step left outside the admissible set (yield surface). It
+  // reads the stress and the state only: the strain rate and spin spans may be empty.
   virtual void correct(const SoilPoints&) const {}
   // One forward-Euler step over dt, then the correction (unit tests and small drivers).
   void update(const SoilPoints& points, double dt) const {

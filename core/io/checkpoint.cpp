@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/io/atomic_file.hpp"
@@ -105,6 +106,7 @@ void write_checkpoint(const std::string& path, const World<D>& w, const StateMap
       hid_t g = H5Gcreate2(layers, L.name().c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
       const hsize_t n = L.size();
       hdf5::double_attribute(g, "halo_count", static_cast<double>(L.halo_count));
+      hdf5::double_attribute(g, "next_id", static_cast<double>(L.next_id()));  // exact below 2^53
       write_doubles(g, "x", hdf5::flatten<D>(L.x).data(), n, D);
       write_doubles(g, "v", hdf5::flatten<D>(L.v).data(), n, D);
       write_doubles(g, "a", hdf5::flatten<D>(L.a).data(), n, D);
@@ -172,6 +174,13 @@ void read_checkpoint(const std::string& path, World<D>& w, StateMap& state) {
       const auto ids = read_doubles(g, "id", rows, cols);
       L.id.assign(ids.begin(), ids.end());
       L.halo_count = static_cast<std::size_t>(read_attr(g, "halo_count"));
+      if (H5Aexists(g, "next_id") > 0) {
+        L.set_next_id(static_cast<std::int64_t>(read_attr(g, "next_id")));
+      } else {  // written before ids were kept: the next after the largest
+        std::int64_t next = 0;
+        for (const auto i : L.id) next = std::max(next, i + 1);
+        L.set_next_id(next);
+      }
       hid_t s = H5Gopen2(g, "scalars", H5P_DEFAULT);
       for (const auto& k : children(s)) {
         L.add_scalar(k);

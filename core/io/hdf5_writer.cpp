@@ -42,6 +42,11 @@ void dataset(hid_t group, const std::string& name, hid_t type, const void* data,
 
 // Units of the named fields geosph declares; a law's or a plugin's own fields stay "-".
 std::string field_units(const std::string& key) {
+  const std::string rate = "_rate";
+  if (key.size() > rate.size() && key.compare(key.size() - rate.size(), rate.size(), rate) == 0) {
+    const std::string of = field_units(key.substr(0, key.size() - rate.size()));
+    return of == "-" ? "-" : of + "/s";
+  }
   if (key.rfind("stress", 0) == 0 || key == "pore_pressure") return "Pa";
   if (key == "displacement") return "m";
   if (key == "xsph_velocity" || key == "velocity_previous") return "m/s";

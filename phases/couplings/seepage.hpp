@@ -5,7 +5,7 @@
 // form, and couples the two velocities by the Darcy drag R = n^2 gamma_w (v_w - v_s) / k per unit
 // mixture volume (+R on the soil, -R on the water), a kernel sum over partner particles.
 // The drag is stiff (explicit steps need (beta_w + beta_s) dt < 2), so it is applied implicitly
-// over the integrator's coming velocity step toward the partner's current velocity: stable at
+// over the time scheme's coming velocity update toward the partner's current velocity: stable at
 // any dt, and exact in the steady state (the Darcy flux); momentum is conserved to O(dt^2).
 #pragma once
 
@@ -72,16 +72,11 @@ class SeepageCoupling final : public Component<D> {
     return {std::move(at_water), std::move(at_soil)};
   }
 
-  // The water, built at its intrinsic density, takes its partial density n rho_w from the
-  // porosity of the initial configuration.
-  void start(World<D>& w) override {
-    water_side(w);
-    auto& Wt = w.layers[water_];
-    const auto& n = Wt.scalar(kPorosity);
-    for (std::size_t i = 0; i < Wt.size(); ++i) {
-      Wt.rho[i] *= n[i];
-      Wt.m[i] *= n[i];
-    }
+  // The water, placed at its intrinsic density, takes its partial density n rho_w from the
+  // porosity where it is: at the start, and where water particles enter during a run.
+  void start(World<D>& w) override { partial_density(w, 0); }
+  void added(World<D>& w, std::size_t layer, std::size_t first) override {
+    if (layer == water_) partial_density(w, first);
   }
 
   // The porosity of the water particles, before the water's pressure is computed from it, and
@@ -89,10 +84,11 @@ class SeepageCoupling final : public Component<D> {
   void water_side(World<D>& w) {
     auto& Wt = w.layers[water_];
     water_drag_.resize(Wt.owned());
-    std::vector<Source<D>> src{{soil_, &w.layers[soil_], 0}};
-    for (std::size_t k : walls_) src.push_back({k, &w.layers[k], 1});
-    WaterSide in{Wt.scalar(kPorosity), water_drag_, p_.grain_density, gamma_over_k()};
-    run_interaction<D>(w.neighbours, water_, Wt, src, w.kernel, in);
+    const WaterSide in{Wt.scalar(kPorosity), water_drag_, p_.grain_density, gamma_over_k()};
+    SourcesOf<D, typename WaterSide::FromSoil> soil{{{soil_, &w.layers[soil_]}, {&in}}};
+    SourcesOf<D, typename WaterSide::FromWall> walls;
+    for (std::size_t k : walls_) walls.push_back({{k, &w.layers[k]}, {}});
+    gather<D>(w.neighbours, water_, Wt, w.kernel, in, soil, walls);
   }
 
   // Buoyancy on the soil, and the soil's drag (after the water's pressure: it needs p_w).
@@ -100,18 +96,18 @@ class SeepageCoupling final : public Component<D> {
     auto& S = w.layers[soil_];
     auto& Wt = w.layers[water_];
     soil_drag_.resize(S.owned());
-    SoilSide ss{S, S.scalar(kPorePressure), soil_drag_, p_.grain_density, gamma_over_k()};
-    std::vector<Source<D>> src{{water_, &Wt, 0}};
-    for (std::size_t k : water_walls_) src.push_back({k, &w.layers[k], 1});
-    run_interaction<D>(w.neighbours, soil_, S, src, w.kernel, ss);
+    const SoilSide ss{S, S.scalar(kPorePressure), soil_drag_, p_.grain_density, gamma_over_k()};
+    SourcesOf<D, typename SoilSide::FromWater> water{{{water_, &Wt}, {}}};
+    SourcesOf<D, typename SoilSide::FromWall> walls;
+    for (std::size_t k : water_walls_) walls.push_back({{k, &w.layers[k]}, {}});
+    gather<D>(w.neighbours, soil_, S, w.kernel, ss, water, walls);
   }
 
-  // v_new = (v_base + s a + s beta v_partner) / (1 + s beta) over the coming velocity step s
-  // (dt on Euler steps, 2 dt on Verlet ones), written back as the acceleration the step uses.
-  void before_drift(World<D>& w) override {
-    const double s = w.euler_step ? w.dt : 2.0 * w.dt;
-    relax(w.layers[soil_], soil_drag_, w.euler_step, s);
-    relax(w.layers[water_], water_drag_, w.euler_step, s);
+  // v_new = (v_base + s a + s beta v_partner) / (1 + s beta) over the coming velocity update
+  // v = v_base + s a of the time scheme, written back as the acceleration the update uses.
+  void implicit_velocity(World<D>& w, const VelocityUpdate<D>& up) override {
+    relax(w.layers[soil_], soil_drag_, *up.base[soil_], up.step);
+    relax(w.layers[water_], water_drag_, *up.base[water_], up.step);
   }
 
   // The drag of the coming step (a rate like the acceleration: a restart continues from it).
@@ -129,6 +125,16 @@ class SeepageCoupling final : public Component<D> {
   // force (a test without gravity still drains).
   double gamma_over_k() const {
     return p_.water_density * kStandardGravity / p_.hydraulic_conductivity;
+  }
+
+  void partial_density(World<D>& w, std::size_t first) {
+    water_side(w);
+    auto& Wt = w.layers[water_];
+    const auto& n = Wt.scalar(kPorosity);
+    for (std::size_t i = first; i < Wt.size(); ++i) {
+      Wt.rho[i] *= n[i];
+      Wt.m[i] *= n[i];
+    }
   }
 
   // Per unit mixture volume (kg/m^3/s); divided by the particle's own partial density it is the
@@ -161,15 +167,15 @@ class SeepageCoupling final : public Component<D> {
     return out;
   }
 
-  static void relax(ParticleSet<D>& L, const std::vector<Drag>& drag, bool euler, double s) {
-    const auto& v_prev = L.vector("velocity_previous");
+  static void relax(ParticleSet<D>& L, const std::vector<Drag>& drag,
+                    const std::vector<Vec<D>>& v_base, double s) {
     const long n = static_cast<long>(drag.size());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) {
       const Drag& d = drag[i];
       if (d.coefficient == 0.0) continue;
       const double beta = d.coefficient / L.rho[i];
-      const Vec<D> base = euler ? L.v[i] : v_prev[i];
+      const Vec<D> base = v_base[i];
       const Vec<D> v_new = (base + s * L.a[i] + s * beta * d.partner) / (1.0 + s * beta);
       L.a[i] = (v_new - base) / s;
     }
@@ -187,21 +193,31 @@ class SeepageCoupling final : public Component<D> {
     std::vector<Drag>& drag;
     double grain_density, gamma_over_k;
     Acc initialize(std::size_t) const { return {}; }
-    void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
-                  const Pair<D>& pr) const {
+    // The pore pressure field from water and walls alike.
+    static double pressure_sums(Acc& acc, const Source<D>& s, std::uint32_t j, const Pair<D>& pr) {
       const auto& o = *s.set;
       const double vol = o.m[j] / o.rho[j];
       acc.cover += vol * pr.w;
       acc.pw += vol * o.p[j] * pr.w;
       acc.p_grad += vol * o.p[j] * pr.grad_w;
       acc.grad += vol * pr.grad_w;
-      if (s.tag == 1) {  // a wall's pressure; its cover continues the pore water into it
-        acc.wall_cover += vol * pr.w;
-        return;
-      }
-      acc.drag_cover += vol * pr.w;
-      acc.vw += vol * pr.w * o.v[j];
+      return vol;
     }
+    struct FromWater {
+      void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
+                    const Pair<D>& pr) const {
+        const double vol = pressure_sums(acc, s, j, pr);
+        acc.drag_cover += vol * pr.w;
+        acc.vw += vol * pr.w * s.set->v[j];
+      }
+    };
+    // A wall's pressure; its cover continues the pore water into it.
+    struct FromWall {
+      void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
+                    const Pair<D>& pr) const {
+        acc.wall_cover += pressure_sums(acc, s, j, pr) * pr.w;
+      }
+    };
     void update(std::size_t i, const Acc& acc) const {
       if (!(acc.cover > 0.0)) {
         pore_pressure[i] = 0.0;
@@ -232,21 +248,27 @@ class SeepageCoupling final : public Component<D> {
     std::vector<Drag>& drag;
     double grain_density, gamma_over_k;
     Acc initialize(std::size_t) const { return {}; }
-    void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
-                  const Pair<D>& pr) const {
-      const auto& o = *s.set;
-      const double vw = o.m[j] / o.rho[j] * pr.w;
-      if (s.tag == 1) {
-        acc.wall_cover += vw;
-        return;
+    struct FromSoil {
+      const WaterSide* side;
+      void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
+                    const Pair<D>& pr) const {
+        const auto& o = *s.set;
+        const double vw = o.m[j] / o.rho[j] * pr.w;
+        const double n = 1.0 - o.rho[j] / side->grain_density;
+        const double c = n * n * side->gamma_over_k * vw;
+        acc.soil_cover += vw;
+        acc.solid +=
+            vw * o.rho[j] / side->grain_density;  // V_j (1 - n_j) W, 1 - n_j = rho_j / rho_s
+        acc.c += c;
+        acc.cv += c * o.v[j];
       }
-      const double n = 1.0 - o.rho[j] / grain_density;
-      const double c = n * n * gamma_over_k * vw;
-      acc.soil_cover += vw;
-      acc.solid += vw * o.rho[j] / grain_density;  // V_j (1 - n_j) W, 1 - n_j = rho_j / rho_s
-      acc.c += c;
-      acc.cv += c * o.v[j];
-    }
+    };
+    struct FromWall {
+      void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
+                    const Pair<D>& pr) const {
+        acc.wall_cover += s.set->m[j] / s.set->rho[j] * pr.w;
+      }
+    };
     void update(std::size_t i, const Acc& acc) const {
       double solid = acc.solid;
       if (acc.soil_cover > 0.0) solid += acc.wall_cover * acc.solid / acc.soil_cover;
@@ -263,7 +285,7 @@ class SeepageCoupling final : public Component<D> {
   std::size_t soil_, water_;
   std::vector<std::size_t> walls_, water_walls_;
   SeepageParameters p_;
-  std::vector<Drag> soil_drag_, water_drag_;  // prepare / interact -> before_drift scratch
+  std::vector<Drag> soil_drag_, water_drag_;  // rate evaluation -> implicit_velocity
 };
 
 }  // namespace geosph

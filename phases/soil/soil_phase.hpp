@@ -2,8 +2,8 @@
 // stress tensor, velocity gradient -> strain rate and spin, stress from a law of the registry
 // (Jaumann rate), Monaghan artificial viscosity, artificial stress against tensile instability,
 // and an optional damping phase for the geostatic state. Stress is 3x3 (plane strain in 2D).
-// The velocity gradient and the artificial stress live only within a step (rates -> update, no
-// reorder between), so they are layer scratch, D x D, not particle fields.
+// The velocity gradient and the artificial stress live only within one rate evaluation, so they
+// are layer scratch, D x D, not particle fields; the stress rate is a field the integrator steps.
 #pragma once
 
 #include <Eigen/Eigenvalues>
@@ -93,17 +93,19 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
       Mat3 s = Mat3::Identity() * setup_.k0 * sv;
       s(D - 1, D - 1) = sv;
       L.tensor("stress").back() = s;
-      L.tensor("stress_previous").back() = s;
     }
   }
 
-  // Declares the fields this layer carries: stress, its previous step (Verlet), displacement,
-  // and the law's state variables.
+  // Declares the fields this layer carries: stress and its rate, displacement, the law's state
+  // variables and their rates. (The integrator adds the previous time levels it keeps.)
   void declare_fields(ParticleSet<D>& L) const {
     L.add_tensor("stress");
-    L.add_tensor("stress_previous");
+    L.add_tensor(rate_name("stress"));
     L.add_vector("displacement");
-    for (const auto& s : state_names_) L.add_scalar(s);
+    for (const auto& s : state_names_) {
+      L.add_scalar(s);
+      L.add_scalar(rate_name(s));
+    }
   }
 
   std::vector<Stage<D>> stages(const World<D>& w) override {
@@ -130,6 +132,18 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
       rates_stage.from(w.layers[wall.layer].name(), at_wall);
     }
     out.push_back(std::move(rates_stage));
+    std::vector<std::string> law_reads{"velocity_gradient", "stress"}, law_writes{"stress_rate"};
+    for (const auto& s : state_names_) {
+      law_reads.push_back(s);
+      law_writes.push_back(rate_name(s));
+    }
+    out.push_back({"soil stress rate from the law",
+                   me,
+                   {},
+                   {},
+                   fields_of(me, law_reads),
+                   fields_of(me, law_writes),
+                   [this](World<D>& world) { stress_rates(world); }});
     return out;
   }
 
@@ -144,19 +158,19 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
 
   void rates(World<D>& w);
 
-  // The stress advances over the coming step like the density, in the same Verlet sequence:
-  // sigma_{n+1} = sigma_{n-1} + 2 dt rate_n (Euler on reset steps), then the law's correction.
-  // (A forward-Euler stress beside Verlet velocities grows an oscillation.)
-  void before_drift(World<D>& w) override {
+  // The stress rate from the law (Jaumann), and the rates of its state variables, at the
+  // velocity gradient of this evaluation.
+  void stress_rates(World<D>& w) {
     auto& L = w.layers[layer_];
-    shift_displacement(L, -1.0);
     const std::size_t n = L.owned(), n_state = state_names_.size();
     std::vector<double>* state[kMaxState];
-    for (std::size_t k = 0; k < n_state; ++k) state[k] = &L.scalar(state_names_[k]);
+    std::vector<double>* state_rate[kMaxState];
+    for (std::size_t k = 0; k < n_state; ++k) {
+      state[k] = &L.scalar(state_names_[k]);
+      state_rate[k] = &L.scalar(rate_name(state_names_[k]));
+    }
     auto& sigma = L.tensor("stress");
-    auto& sigma_prev = L.tensor("stress_previous");
-    const bool euler = w.euler_step;
-    const double step = euler ? w.dt : 2.0 * w.dt, dt = w.dt;
+    auto& sigma_rate = L.tensor(rate_name("stress"));
     const long batches = static_cast<long>((n + kBatch - 1) / kBatch);
     batch_.resize(static_cast<std::size_t>(thread_count()));
 #pragma omp parallel
@@ -174,48 +188,55 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
         }
         for (std::size_t k = 0; k < n_state; ++k) {
           b.state[k] = state[k]->data() + i0;
-          b.state_rate[k] = b.state_rate_values[k].data();
+          b.state_rate[k] = state_rate[k]->data() + i0;
         }
         const SoilPoints pts{{sigma.data() + i0, count},
                              {b.strain_rate.data(), count},
                              {b.spin.data(), count},
                              {b.state.data(), n_state}};
-        law_->rates(pts, {{b.stress_rate.data(), count}, {b.state_rate.data(), n_state}});
-        // The stress advances like the density, in the same Verlet sequence: sigma_{n+1} =
-        // sigma_{n-1} + 2 dt rate_n (Euler on reset steps), then the law's correction. (A
-        // forward-Euler stress beside Verlet velocities grows an oscillation.)
-        for (std::size_t k = 0; k < count; ++k) {
-          const std::size_t i = i0 + k;
-          const Mat3 base = euler ? sigma[i] : sigma_prev[i];
-          sigma_prev[i] = sigma[i];
-          sigma[i] = base + step * b.stress_rate[k];
-        }
-        // State variables only grow (plastic strain): a forward step is enough.
-        for (std::size_t v = 0; v < n_state; ++v)
-          for (std::size_t k = 0; k < count; ++k) b.state[v][k] += dt * b.state_rate[v][k];
-        law_->correct(pts);
+        law_->rates(pts, {{sigma_rate.data() + i0, count}, {b.state_rate.data(), n_state}});
       }
     }
   }
 
-  // The velocity gradient is a rate like the acceleration: a restart continues from it.
-  void save_state(StateMap& s) const override {
-    auto& out = s[state_key()];
-    out.resize(velocity_gradient_.size() * D * D);
-    for (std::size_t i = 0; i < velocity_gradient_.size(); ++i)
-      Eigen::Map<MatD>(out.data() + i * D * D) = velocity_gradient_[i];
-  }
-  void load_state(const StateMap& s) override {
-    const auto it = s.find(state_key());
-    if (it == s.end() || it->second.size() % (D * D) != 0)
-      throw std::runtime_error("the checkpoint has no soil velocity gradient (" + state_key() +
-                               "): it was written by an older geosph; start the run again");
-    velocity_gradient_.resize(it->second.size() / (D * D));
-    for (std::size_t i = 0; i < velocity_gradient_.size(); ++i)
-      velocity_gradient_[i] = Eigen::Map<const MatD>(it->second.data() + i * D * D);
+  // The stress leaps like the density, in the scheme's sequence (a forward-Euler stress beside
+  // Verlet velocities grows an oscillation); state variables only grow (plastic strain): a
+  // forward step is enough.
+  std::vector<TimeLevel> time_levels(const World<D>&) const override {
+    std::vector<TimeLevel> out{{layer_, "stress", rate_name("stress"), Advance::leap}};
+    for (const auto& s : state_names_) out.push_back({layer_, s, rate_name(s), Advance::forward});
+    return out;
   }
 
-  void after_drift(World<D>& w) override {
+  // The law's correction (return to the yield surface) after each update of the stress.
+  void after_advance(World<D>& w) override {
+    auto& L = w.layers[layer_];
+    const std::size_t n = L.owned(), n_state = state_names_.size();
+    std::vector<double>* state[kMaxState];
+    for (std::size_t k = 0; k < n_state; ++k) state[k] = &L.scalar(state_names_[k]);
+    auto& sigma = L.tensor("stress");
+    const long batches = static_cast<long>((n + kBatch - 1) / kBatch);
+    batch_.resize(static_cast<std::size_t>(thread_count()));
+#pragma omp parallel
+    {
+      Batch& b = batch_[static_cast<std::size_t>(thread_index())];
+#pragma omp for schedule(static)
+      for (long c = 0; c < batches; ++c) {
+        const std::size_t i0 = static_cast<std::size_t>(c) * kBatch;
+        const std::size_t count = std::min(kBatch, n - i0);
+        for (std::size_t k = 0; k < n_state; ++k) b.state[k] = state[k]->data() + i0;
+        law_->correct({{sigma.data() + i0, count},
+                       {b.strain_rate.data(), 0},
+                       {b.spin.data(), 0},
+                       {b.state.data(), n_state}});
+      }
+    }
+  }
+
+  void before_step(World<D>& w) override {
+    shift_displacement(w.layers[layer_], -1.0);
+  }
+  void after_step(World<D>& w) override {
     shift_displacement(w.layers[layer_], 1.0);
   }
 
@@ -238,8 +259,8 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     for (long i = 0; i < n; ++i) u[i] += sign * L.x[i];
   }
 
-  std::string state_key() const {
-    return "soil." + std::to_string(layer_) + ".velocity_gradient";
+  static std::string rate_name(const std::string& field) {
+    return field + "_rate";
   }
 
   struct Wall {
@@ -251,8 +272,7 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   // and costs nothing per particle.
   static constexpr std::size_t kBatch = 64, kMaxState = 8;
   struct Batch {
-    std::array<Mat3, kBatch> strain_rate, spin, stress_rate;
-    std::array<std::array<double, kBatch>, kMaxState> state_rate_values;
+    std::array<Mat3, kBatch> strain_rate, spin;
     std::array<double*, kMaxState> state, state_rate;
   };
 
@@ -299,13 +319,14 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   SoilSetup setup_;
   std::vector<std::string> state_names_;
   std::vector<Wall> walls_;
-  // Step scratch, reused: the velocity gradient (interact -> before_drift), the artificial
-  // stress (prepare -> interact), one law batch per thread.
+  // Scratch of one rate evaluation, reused: the velocity gradient (rates -> stress rates), the
+  // artificial stress (pressure -> rates), one law batch per thread.
   std::vector<MatD> velocity_gradient_, artificial_stress_;
   std::vector<std::uint8_t> tensile_;  // 1 where the artificial stress is not zero
   std::vector<Batch> batch_;
 };
 
+// The soil rates at one particle: the sums every source kind adds to, and the update.
 template <int D>
 struct SoilRates {
   using MatD = Eigen::Matrix<double, D, D>;
@@ -314,16 +335,9 @@ struct SoilRates {
     double drho = 0.0;
     MatD grad_v = MatD::Zero();
   };
-  // Per source (indexed by Source::tag): its stress and, for a free-slip wall, its normals.
-  struct SourceFields {
-    const std::vector<Mat3>* stress;
-    const std::vector<Vec<D>>* normal;  // null: soil or a no-slip wall
-    bool soil;
-  };
   ParticleSet<D>& self;
   const std::vector<Mat3>& sigma;
   std::vector<MatD>& velocity_gradient;
-  const std::vector<SourceFields>& fields;
   const std::vector<MatD>* art;  // null when artificial stress is off
   const std::uint8_t* tensile;   // where art is not zero: the pair term (a pow) only there
   const SoilParameters& prm;
@@ -331,36 +345,6 @@ struct SoilRates {
   double h, c, w_dx, damping;  // damping: xi sqrt(E / (rho h^2)), 0 when off
 
   Acc initialize(std::size_t) const { return {}; }
-
-  void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
-                const Pair<D>& pr) const {
-    const ParticleSet<D>& o = *s.set;
-    const SourceFields& sf = fields[static_cast<std::size_t>(s.tag)];
-    const auto& sigma_j = *sf.stress;
-    Vec<D> vj = o.v[j];
-    if (sf.normal) {  // free slip: the wall moves with the soil particle along the wall
-      const Vec<D> n = (*sf.normal)[j];
-      vj = self.v[i] - self.v[i].dot(n) * n;
-    }
-    const double rho_i = self.rho[i], rho_j = o.rho[j], mj = o.m[j];
-    const Vec<D> vij = self.v[i] - vj;
-    acc.grad_v -= (mj / rho_j) * vij * pr.grad_w.transpose();  // sum V_j (v_j - v_i) (x) grad W
-    acc.drho += mj * vij.dot(pr.grad_w);
-    MatD stress = sigma[i].template topLeftCorner<D, D>() / (rho_i * rho_i) +
-                  sigma_j[j].template topLeftCorner<D, D>() / (rho_j * rho_j);
-    const double vx = vij.dot(pr.xij);
-    if (vx < 0.0) {
-      const double mu = h * vx / (pr.r * pr.r + 0.01 * h * h);
-      stress -=
-          MatD::Identity() * ((-prm.alpha * c * mu + prm.beta * mu * mu) / (0.5 * (rho_i + rho_j)));
-    }
-    if (art && sf.soil && (tensile[i] | tensile[j])) {
-      const double f = std::pow(pr.w / w_dx, prm.artificial_stress_exponent);
-      stress += f * ((*art)[i] + (*art)[j]);
-    }
-    acc.a += mj * stress * pr.grad_w;
-  }
-
   void update(std::size_t i, const Acc& acc) const {
     self.a[i] += acc.a + gravity - damping * self.v[i];
     self.drho[i] += acc.drho;
@@ -368,35 +352,83 @@ struct SoilRates {
   }
 };
 
+// The soil's sources by kind: the soil itself (artificial stress between soil particles), a
+// no-slip stress wall, a free-slip one (the wall moves with the soil particle along the wall).
+enum class SoilSource { soil, no_slip_wall, free_slip_wall };
+
+template <int D, SoilSource Kind>
+struct SoilPairs {
+  using MatD = Eigen::Matrix<double, D, D>;
+  const SoilRates<D>* r;
+  const std::vector<Mat3>* stress;    // the source's stress
+  const std::vector<Vec<D>>* normal;  // a free-slip wall's normals; else null
+
+  void interact(typename SoilRates<D>::Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
+                const Pair<D>& pr) const {
+    const ParticleSet<D>& self = r->self;
+    const ParticleSet<D>& o = *s.set;
+    const auto& sigma_j = *stress;
+    Vec<D> vj = o.v[j];
+    if constexpr (Kind == SoilSource::free_slip_wall) {
+      const Vec<D> n = (*normal)[j];
+      vj = self.v[i] - self.v[i].dot(n) * n;
+    }
+    const double rho_i = self.rho[i], rho_j = o.rho[j], mj = o.m[j];
+    const Vec<D> vij = self.v[i] - vj;
+    acc.grad_v -= (mj / rho_j) * vij * pr.grad_w.transpose();  // sum V_j (v_j - v_i) (x) grad W
+    acc.drho += mj * vij.dot(pr.grad_w);
+    MatD stress_term = r->sigma[i].template topLeftCorner<D, D>() / (rho_i * rho_i) +
+                       sigma_j[j].template topLeftCorner<D, D>() / (rho_j * rho_j);
+    const double vx = vij.dot(pr.xij);
+    if (vx < 0.0) {
+      const double mu = r->h * vx / (pr.r * pr.r + 0.01 * r->h * r->h);
+      stress_term -= MatD::Identity() * ((-r->prm.alpha * r->c * mu + r->prm.beta * mu * mu) /
+                                         (0.5 * (rho_i + rho_j)));
+    }
+    if constexpr (Kind == SoilSource::soil) {
+      if (r->art && (r->tensile[i] | r->tensile[j])) {
+        const double f = std::pow(pr.w / r->w_dx, r->prm.artificial_stress_exponent);
+        stress_term += f * ((*r->art)[i] + (*r->art)[j]);
+      }
+    }
+    acc.a += mj * stress_term * pr.grad_w;
+  }
+};
+
 template <int D>
 void SoilPhase<D>::rates(World<D>& w) {
   auto& L = w.layers[layer_];
-  std::vector<Source<D>> sources{{layer_, &L, 0}};
-  std::vector<typename SoilRates<D>::SourceFields> fields{{&L.tensor("stress"), nullptr, true}};
-  for (const auto& wall : walls_) {
-    auto& W = w.layers[wall.layer];
-    sources.push_back({wall.layer, &W, static_cast<int>(fields.size())});
-    fields.push_back({&W.tensor("stress"), wall.free_slip ? &W.vector("normal") : nullptr, false});
-  }
   const double h = kernel_h(w.kernel);
   const double c = std::sqrt(p_.young_modulus / p_.density);  // as the seed paper's viscosity
   const double damping = (p_.damping > 0.0 && w.t < p_.damping_until)
                              ? p_.damping * std::sqrt(p_.young_modulus / (p_.density * h * h))
                              : 0.0;
   velocity_gradient_.resize(L.owned());
-  SoilRates<D> rates{L,
-                     L.tensor("stress"),
-                     velocity_gradient_,
-                     fields,
-                     p_.artificial_stress > 0.0 ? &artificial_stress_ : nullptr,
-                     tensile_.data(),
-                     p_,
-                     w.gravity,
-                     h,
-                     c,
-                     kernel_w<D>(w.kernel, w.dx),
-                     damping};
-  run_interaction<D>(w.neighbours, layer_, L, sources, w.kernel, rates);
+  const SoilRates<D> dest{L,
+                          L.tensor("stress"),
+                          velocity_gradient_,
+                          p_.artificial_stress > 0.0 ? &artificial_stress_ : nullptr,
+                          tensile_.data(),
+                          p_,
+                          w.gravity,
+                          h,
+                          c,
+                          kernel_w<D>(w.kernel, w.dx),
+                          damping};
+  using Soil = SoilPairs<D, SoilSource::soil>;
+  using NoSlip = SoilPairs<D, SoilSource::no_slip_wall>;
+  using FreeSlip = SoilPairs<D, SoilSource::free_slip_wall>;
+  SourcesOf<D, Soil> soil{{{layer_, &L}, {&dest, &L.tensor("stress"), nullptr}}};
+  SourcesOf<D, std::variant<NoSlip, FreeSlip>> walls;  // in the case's order: it orders the sums
+  for (const auto& wall : walls_) {
+    auto& W = w.layers[wall.layer];
+    if (wall.free_slip)
+      walls.push_back(
+          {{wall.layer, &W}, FreeSlip{&dest, &W.tensor("stress"), &W.vector("normal")}});
+    else
+      walls.push_back({{wall.layer, &W}, NoSlip{&dest, &W.tensor("stress"), nullptr}});
+  }
+  gather<D>(w.neighbours, layer_, L, w.kernel, dest, soil, walls);
 }
 
 }  // namespace geosph

@@ -34,9 +34,6 @@ struct WaterParameters {
   bool hydrostatic_start = true;   // initial density from the hydrostatic pressure below the top
 };
 
-// A source layer of the water momentum sum, by kind.
-enum class WaterSource : int { water = 0, dummy_wall = 1, repulsive_wall = 2 };
-
 template <int D>
 class WaterPhase final : public Phase<D>, public FluidLayer {
  public:
@@ -166,119 +163,145 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
   std::vector<double> intrinsic_;  // rho / n of pore water, step scratch
 };
 
-// The per-pair physics of the water rates, run by the generic gather loop.
+// The water rates at one particle: what each source kind adds up, and the update.
+template <int D>
+struct WaterAcc {
+  Vec<D> a = Vec<D>::Zero();
+  Vec<D> shift = Vec<D>::Zero();
+  double drho = 0.0;
+};
+
 template <int D>
 struct WaterRates {
-  struct Acc {
-    Vec<D> a = Vec<D>::Zero();
-    Vec<D> shift = Vec<D>::Zero();
-    double drho = 0.0;
-  };
   ParticleSet<D>& self;
   std::vector<Vec<D>>& xsph;  // the layer's XSPH velocity correction
-  const WaterParameters& prm;
-  const std::vector<RepulsiveWall>& repulsive;  // indexed by Source::tag - 2
-  const double* porosity;                       // pore water: the layer's porosity; else null
   Vec<D> gravity;
-  double h, c0, rho0;
-
-  Acc initialize(std::size_t) const { return {}; }
-
-  void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
-                const Pair<D>& pr) const {
-    const ParticleSet<D>& o = *s.set;
-    if (s.tag >= static_cast<int>(WaterSource::repulsive_wall)) {
-      // Monaghan (1994): f = D [(r0/r)^12 - (r0/r)^4] x / r^2 inside r0.
-      const RepulsiveWall& rw = repulsive[static_cast<std::size_t>(s.tag) - 2];
-      if (pr.r < rw.cutoff && pr.r > 0.0) {
-        const double q = rw.cutoff / pr.r;
-        const double q4 = q * q * q * q;
-        acc.a += rw.strength * (q4 * q4 * q4 - q4) / (pr.r * pr.r) * pr.xij;
-      }
-      return;
-    }
-    const bool fluid = s.tag == static_cast<int>(WaterSource::water);
-    if (porosity) {
-      pore_pair(acc, i, o, j, fluid, pr);
-      return;
-    }
-    const double rho_i = self.rho[i], rho_j = o.rho[j];
-    const Vec<D> vij = self.v[i] - o.v[j];
-    const double mj = o.m[j];
-    double coeff = self.p[i] / (rho_i * rho_i) + o.p[j] / (rho_j * rho_j);
-    const double vx = vij.dot(pr.xij);
-    if (vx < 0.0 && (fluid || prm.wall_no_slip)) {
-      const double mu = h * vx / (pr.r * pr.r + 0.01 * h * h);
-      const double rho_bar = 0.5 * (rho_i + rho_j);
-      coeff += (-prm.alpha * c0 * mu + prm.beta * mu * mu) / rho_bar;
-    }
-    acc.a -= mj * coeff * pr.grad_w;
-    acc.drho += mj * vij.dot(pr.grad_w);
-    if (fluid) {
-      acc.shift -= prm.xsph * mj / (0.5 * (rho_i + rho_j)) * pr.w * vij;
-      if (prm.density_diffusion > 0.0) {
-        // psi_ij = 2 (rho_j - rho_i - rho^H_ji) x_ji / r^2, rho^H_ji = -rho0 g.x_ij / c0^2.
-        const double hydro = -rho0 * gravity.dot(pr.xij) / (c0 * c0);
-        const double psi = 2.0 * (rho_j - rho_i - hydro) / (pr.r * pr.r);
-        acc.drho += prm.density_diffusion * h * c0 * psi * (-pr.xij.dot(pr.grad_w)) * mj / rho_j;
-      }
-    }
-  }
-
-  // Partial densities: V_j = m_j / rho_j is the mixture volume of particle j, rho / n the
-  // intrinsic water density (walls carry it already, n = 1 there).
-  void pore_pair(Acc& acc, std::size_t i, const ParticleSet<D>& o, std::uint32_t j, bool fluid,
-                 const Pair<D>& pr) const {
-    const double n_i = porosity[i], n_j = fluid ? porosity[j] : 1.0;
-    const double rho_i = self.rho[i], rho_j = o.rho[j];
-    const double vol_j = o.m[j] / rho_j;
-    const double rho_wi = rho_i / n_i, rho_wj = rho_j / n_j;
-    const Vec<D> vij = self.v[i] - o.v[j];
-    double coeff = (o.p[j] + self.p[i]) / rho_wi;
-    const double vx = vij.dot(pr.xij);
-    if (vx < 0.0 && (fluid || prm.wall_no_slip)) {
-      const double mu = h * vx / (pr.r * pr.r + 0.01 * h * h);
-      coeff += -prm.alpha * c0 * mu + prm.beta * mu * mu;
-    }
-    acc.a -= vol_j * coeff * pr.grad_w;
-    acc.drho += rho_i * vol_j * vij.dot(pr.grad_w);
-    if (fluid) {
-      acc.shift -= prm.xsph * vol_j * pr.w * vij;
-      if (prm.density_diffusion > 0.0) {
-        // On the intrinsic density, so that the step in n at a mudline is not diffused.
-        const double hydro = -rho0 * gravity.dot(pr.xij) / (c0 * c0);
-        const double psi = 2.0 * (rho_wj - rho_wi - hydro) / (pr.r * pr.r);
-        acc.drho += n_i * prm.density_diffusion * h * c0 * psi * (-pr.xij.dot(pr.grad_w)) * vol_j;
-      }
-    }
-  }
-
-  void update(std::size_t i, const Acc& acc) const {
+  WaterAcc<D> initialize(std::size_t) const { return {}; }
+  void update(std::size_t i, const WaterAcc<D>& acc) const {
     self.a[i] += acc.a + gravity;
     self.drho[i] += acc.drho;
     xsph[i] += acc.shift;
   }
 };
 
+// What every water pair form reads.
+template <int D>
+struct WaterPairContext {
+  const ParticleSet<D>* self;
+  const WaterParameters* prm;
+  const double* porosity;  // pore water: the layer's porosity; else null
+  Vec<D> gravity;
+  double h, c0, rho0;
+};
+
+// Free water from water (Fluid: XSPH and density diffusion too) or from a dummy wall.
+template <int D, bool Fluid>
+struct FreeWaterPairs {
+  WaterPairContext<D> c;
+  void interact(WaterAcc<D>& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
+                const Pair<D>& pr) const {
+    const ParticleSet<D>& self = *c.self;
+    const ParticleSet<D>& o = *s.set;
+    const WaterParameters& prm = *c.prm;
+    const double rho_i = self.rho[i], rho_j = o.rho[j];
+    const Vec<D> vij = self.v[i] - o.v[j];
+    const double mj = o.m[j];
+    double coeff = self.p[i] / (rho_i * rho_i) + o.p[j] / (rho_j * rho_j);
+    const double vx = vij.dot(pr.xij);
+    if (vx < 0.0 && (Fluid || prm.wall_no_slip)) {
+      const double mu = c.h * vx / (pr.r * pr.r + 0.01 * c.h * c.h);
+      const double rho_bar = 0.5 * (rho_i + rho_j);
+      coeff += (-prm.alpha * c.c0 * mu + prm.beta * mu * mu) / rho_bar;
+    }
+    acc.a -= mj * coeff * pr.grad_w;
+    acc.drho += mj * vij.dot(pr.grad_w);
+    if constexpr (Fluid) {
+      acc.shift -= prm.xsph * mj / (0.5 * (rho_i + rho_j)) * pr.w * vij;
+      if (prm.density_diffusion > 0.0) {
+        // psi_ij = 2 (rho_j - rho_i - rho^H_ji) x_ji / r^2, rho^H_ji = -rho0 g.x_ij / c0^2.
+        const double hydro = -c.rho0 * c.gravity.dot(pr.xij) / (c.c0 * c.c0);
+        const double psi = 2.0 * (rho_j - rho_i - hydro) / (pr.r * pr.r);
+        acc.drho +=
+            prm.density_diffusion * c.h * c.c0 * psi * (-pr.xij.dot(pr.grad_w)) * mj / rho_j;
+      }
+    }
+  }
+};
+
+// Pore water (partial densities) from pore water (Fluid) or from a dummy wall: V_j = m_j / rho_j
+// is the mixture volume of particle j, rho / n the intrinsic density (walls carry it, n = 1).
+template <int D, bool Fluid>
+struct PoreWaterPairs {
+  WaterPairContext<D> c;
+  void interact(WaterAcc<D>& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
+                const Pair<D>& pr) const {
+    const ParticleSet<D>& self = *c.self;
+    const ParticleSet<D>& o = *s.set;
+    const WaterParameters& prm = *c.prm;
+    const double n_i = c.porosity[i], n_j = Fluid ? c.porosity[j] : 1.0;
+    const double rho_i = self.rho[i], rho_j = o.rho[j];
+    const double vol_j = o.m[j] / rho_j;
+    const double rho_wi = rho_i / n_i, rho_wj = rho_j / n_j;
+    const Vec<D> vij = self.v[i] - o.v[j];
+    double coeff = (o.p[j] + self.p[i]) / rho_wi;
+    const double vx = vij.dot(pr.xij);
+    if (vx < 0.0 && (Fluid || prm.wall_no_slip)) {
+      const double mu = c.h * vx / (pr.r * pr.r + 0.01 * c.h * c.h);
+      coeff += -prm.alpha * c.c0 * mu + prm.beta * mu * mu;
+    }
+    acc.a -= vol_j * coeff * pr.grad_w;
+    acc.drho += rho_i * vol_j * vij.dot(pr.grad_w);
+    if constexpr (Fluid) {
+      acc.shift -= prm.xsph * vol_j * pr.w * vij;
+      if (prm.density_diffusion > 0.0) {
+        // On the intrinsic density, so that the step in n at a mudline is not diffused.
+        const double hydro = -c.rho0 * c.gravity.dot(pr.xij) / (c.c0 * c.c0);
+        const double psi = 2.0 * (rho_wj - rho_wi - hydro) / (pr.r * pr.r);
+        acc.drho +=
+            n_i * prm.density_diffusion * c.h * c.c0 * psi * (-pr.xij.dot(pr.grad_w)) * vol_j;
+      }
+    }
+  }
+};
+
+// Monaghan (1994) repulsive wall: f = D [(r0/r)^12 - (r0/r)^4] x / r^2 inside r0.
+template <int D>
+struct RepulsivePairs {
+  RepulsiveWall wall;
+  void interact(WaterAcc<D>& acc, std::size_t, const Source<D>&, std::uint32_t,
+                const Pair<D>& pr) const {
+    if (pr.r < wall.cutoff && pr.r > 0.0) {
+      const double q = wall.cutoff / pr.r;
+      const double q4 = q * q * q * q;
+      acc.a += wall.strength * (q4 * q4 * q4 - q4) / (pr.r * pr.r) * pr.xij;
+    }
+  }
+};
+
 template <int D>
 void WaterPhase<D>::rates(World<D>& w) {
   auto& L = w.layers[layer_];
-  std::vector<Source<D>> sources{{layer_, &L, static_cast<int>(WaterSource::water)}};
-  for (std::size_t k : dummy_walls_)
-    sources.push_back({k, &w.layers[k], static_cast<int>(WaterSource::dummy_wall)});
-  for (std::size_t r = 0; r < repulsive_.size(); ++r)
-    sources.push_back(
-        {repulsive_[r].layer, &w.layers[repulsive_[r].layer], static_cast<int>(2 + r)});
-  WaterRates<D> rates{L,
-                      L.vector(kXsphVelocity),
-                      params_,
-                      repulsive_,
-                      porous_ ? L.scalar(kPorosity).data() : nullptr,
-                      w.gravity,
-                      kernel_h(w.kernel),
-                      eos_->reference_sound_speed(),
-                      eos_->reference_density()};
-  run_interaction<D>(w.neighbours, layer_, L, sources, w.kernel, rates);
+  const WaterRates<D> dest{L, L.vector(kXsphVelocity), w.gravity};
+  const WaterPairContext<D> c{&L,
+                              &params_,
+                              porous_ ? L.scalar(kPorosity).data() : nullptr,
+                              w.gravity,
+                              kernel_h(w.kernel),
+                              eos_->reference_sound_speed(),
+                              eos_->reference_density()};
+  SourcesOf<D, RepulsivePairs<D>> repulsive;
+  for (const auto& r : repulsive_) repulsive.push_back({{r.layer, &w.layers[r.layer]}, {r}});
+  // The pair forms are picked here, once: free or pore water, each with its dummy-wall form.
+  auto run = [&](auto fluid_pairs, auto wall_pairs) {
+    SourcesOf<D, decltype(fluid_pairs)> fluid{{{layer_, &L}, fluid_pairs}};
+    SourcesOf<D, decltype(wall_pairs)> walls;
+    for (std::size_t k : dummy_walls_) walls.push_back({{k, &w.layers[k]}, wall_pairs});
+    gather<D>(w.neighbours, layer_, L, w.kernel, dest, fluid, walls, repulsive);
+  };
+  if (porous_)
+    run(PoreWaterPairs<D, true>{c}, PoreWaterPairs<D, false>{c});
+  else
+    run(FreeWaterPairs<D, true>{c}, FreeWaterPairs<D, false>{c});
 }
 
 }  // namespace geosph
