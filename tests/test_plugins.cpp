@@ -160,3 +160,30 @@ TEST(Plugins, ModelsCommandListsPluginLaws) {
   while (std::size_t n = fread(buf, 1, sizeof buf, pipe.get())) out.append(buf, n);
   EXPECT_NE(out.find("von_mises"), std::string::npos);
 }
+
+// A seepage law from a plugin governs the coupling: the conductivity at every soil particle
+// follows the plugin's law of the porosity.
+TEST(Plugins, SeepageLawFromAPluginSetsTheConductivity) {
+  const std::string text = std::string("name: lattice\nplugins: [") + KOZENY_CARMAN_PLUGIN +
+                           "]\n"
+                           "particles: {dx: 0.1}\n"
+                           "time: {end: 0.1}\n"
+                           "phases:\n"
+                           "  - {name: water, model: water, eos: {model: tait, sound_speed: 20},\n"
+                           "     blocks: [{min: [0, 0], max: [1, 1]}]}\n"
+                           "  - {name: soil, model: soil, grain_density: 2650, porosity: 0.4,\n"
+                           "     law: {model: linear_elastic, young_modulus: 1.0e7},\n"
+                           "     blocks: [{min: [0, 0], max: [1, 1]}]}\n"
+                           "couplings:\n"
+                           "  - {model: seepage, between: [soil, water], law: {model: "
+                           "kozeny_carman, reference_conductivity: 1.0e-3, reference_porosity: "
+                           "0.3}}\n";
+  const Config root = Config::load_string(text, "lattice.yaml");
+  auto cs = build_case<2>(root, case_registries<2>(root, builtin_registries<2>()));
+  cs->sim.initialize();
+  const auto& S = cs->sim.world.layers[cs->sim.world.layer_index("soil")];
+  auto carman = [](double n) { return n * n * n / ((1 - n) * (1 - n)); };
+  const double expected = 1e-3 * carman(0.4) / carman(0.3);
+  for (double k : S.scalar("hydraulic_conductivity")) EXPECT_NEAR(k, expected, 1e-9 * expected);
+  EXPECT_NE(describe_models({KOZENY_CARMAN_PLUGIN}).find("kozeny_carman"), std::string::npos);
+}

@@ -1,5 +1,6 @@
 // The one entry point of a geosph plugin: a shared library named in a case (`plugins: [lib.so]`)
-// that adds soil laws and equations of state to the registries without touching the tree.
+// that adds soil laws, equations of state and seepage laws to the registries without touching
+// the tree.
 //
 //   #include "apps/case/plugin_api.hpp"
 //   GEOSPH_PLUGIN(registries) {
@@ -13,9 +14,10 @@
 
 #include "constitutive/eos/equation_of_state.hpp"
 #include "constitutive/soil/soil_model.hpp"
+#include "phases/couplings/seepage_law.hpp"
 
 // Raised whenever PluginRegistries or the interfaces it carries change shape.
-#define GEOSPH_PLUGIN_API_VERSION 2
+#define GEOSPH_PLUGIN_API_VERSION 3
 
 namespace geosph {
 
@@ -23,6 +25,7 @@ namespace geosph {
 struct PluginRegistries {
   SoilModelRegistry& soil_models;
   EosRegistry& eos;
+  SeepageLawRegistry& seepage_laws;
 };
 
 }  // namespace geosph

@@ -1,5 +1,6 @@
 #include "phases/couplings/coupling_model.hpp"
 #include "phases/couplings/seepage_config.hpp"
+#include "phases/couplings/seepage_laws.hpp"
 
 namespace geosph {
 
@@ -20,15 +21,29 @@ template void register_couplings<2>(CouplingRegistry<2>&);
 template void register_couplings<3>(CouplingRegistry<3>&);
 
 void register_seepage_laws(SeepageLawRegistry& r) {
-  const std::vector<ParamSpec> darcy{
-      {"hydraulic_conductivity", "m/s", NAN, 0.0, 1e300, "k of the soil (saturated)", true}};
   r.add(
       "darcy",
-      [darcy](const Config& c) {
-        auto p = c.params(darcy);
-        return SeepageLaw{p["hydraulic_conductivity"]};
+      [](const Config& c) -> std::unique_ptr<SeepageLaw> {
+        auto p = c.params(DarcyLaw::parameters());
+        return std::make_unique<DarcyLaw>(p["hydraulic_conductivity"]);
       },
-      darcy, "Darcy drag R = n^2 gamma_w (v_w - v_s) / k between soil and pore water");
+      DarcyLaw::parameters(), "Darcy: i = q / k, the drag R = n^2 gamma_w (v_w - v_s) / k");
+  r.add(
+      "forchheimer",
+      [](const Config& c) -> std::unique_ptr<SeepageLaw> {
+        auto p = c.params(ForchheimerLaw::parameters());
+        return std::make_unique<ForchheimerLaw>(p["hydraulic_conductivity"],
+                                                p["inertial_coefficient"]);
+      },
+      ForchheimerLaw::parameters(), "Forchheimer: i = q / k + b q |q| with constant k and b");
+  r.add(
+      "ergun",
+      [](const Config& c) -> std::unique_ptr<SeepageLaw> {
+        auto p = c.params(ErgunLaw::parameters());
+        return std::make_unique<ErgunLaw>(p["grain_diameter"], p["viscosity"]);
+      },
+      ErgunLaw::parameters(),
+      "Ergun (1952): k and b from the porosity and grain diameter (150, 1.75)");
 }
 
 }  // namespace geosph

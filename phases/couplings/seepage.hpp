@@ -2,8 +2,9 @@
 // the soil skeleton. It gives each water particle the porosity interpolated from the soil
 // (n = 1 - sum_soil V_j (1 - n_j) W_ij, so it fades to 1 where there is no soil), gives each soil
 // particle the Shepard-interpolated pore pressure and the buoyancy -grad p_w / rho_s in difference
-// form, and couples the two velocities by the Darcy drag R = n^2 gamma_w (v_w - v_s) / k per unit
-// mixture volume (+R on the soil, -R on the water), a kernel sum over partner particles.
+// form, and couples the two velocities by the drag R = n^2 gamma_w (1 / k + b n |v_w - v_s|)
+// (v_w - v_s) per unit mixture volume (+R on the soil, -R on the water), a kernel sum over
+// partner particles, with k and b from the seepage law at each soil particle (Darcy: b = 0).
 // The drag is stiff (explicit steps need (beta_w + beta_s) dt < 2), so it is applied implicitly
 // over the time scheme's coming velocity update toward the partner's current velocity: stable at
 // any dt, and exact in the steady state (the Darcy flux); momentum is conserved to O(dt^2).
@@ -17,19 +18,21 @@
 
 #include "core/pair_loop.hpp"
 #include "core/world.hpp"
+#include "phases/couplings/seepage_law.hpp"
+#include "phases/couplings/seepage_laws.hpp"
 
 namespace geosph {
 
 struct SeepageParameters {
-  double grain_density = 2650.0;         // rho_s, kg/m^3
-  double water_density = 1000.0;         // rho_w, kg/m^3
-  double hydraulic_conductivity = 1e-4;  // k, m/s
+  double grain_density = 2650.0;  // rho_s, kg/m^3
+  double water_density = 1000.0;  // rho_w, kg/m^3
 };
-
-inline constexpr double kStandardGravity = 9.81;  // m/s^2, in gamma_w = rho_w g
 
 // The soil's pore-pressure field: Shepard-interpolated from the water at each soil particle.
 inline const std::string kPorePressure = "pore_pressure";
+// The seepage law's k and b at each soil particle.
+inline const std::string kHydraulicConductivity = "hydraulic_conductivity";
+inline const std::string kInertialCoefficient = "inertial_coefficient";
 
 template <int D>
 class SeepageCoupling final : public Component<D> {
@@ -38,19 +41,43 @@ class SeepageCoupling final : public Component<D> {
   // porosity into themselves, so that the porosity does not rise at a base); water_walls: the
   // dummy walls of the water, whose pressures complete the pore pressure at soil beside a wall.
   SeepageCoupling(std::size_t soil, std::size_t water, std::vector<std::size_t> soil_walls,
-                  std::vector<std::size_t> water_walls, SeepageParameters p)
+                  std::vector<std::size_t> water_walls, SeepageParameters p,
+                  std::unique_ptr<SeepageLaw> law)
       : soil_(soil),
         water_(water),
         walls_(std::move(soil_walls)),
         water_walls_(std::move(water_walls)),
-        p_(p) {}
+        p_(p),
+        law_(std::move(law)),
+        inertial_(law_->inertial()) {}
 
   std::string name() const override { return "seepage"; }
 
-  void declare_fields(ParticleSet<D>& soil) const { soil.add_scalar(kPorePressure); }
+  void declare_fields(ParticleSet<D>& soil) const {
+    soil.add_scalar(kPorePressure);
+    soil.add_scalar(kHydraulicConductivity);
+    if (inertial_) soil.add_scalar(kInertialCoefficient);
+  }
+
+  // The drag on particle i of the soil or the water layer at the last rate evaluation: its
+  // volume times the coefficient times (partner velocity - own velocity); N (N/m in 2D).
+  Vec<D> drag_force(const World<D>& w, std::size_t layer, std::size_t i) const {
+    const auto& drag = layer == soil_ ? soil_drag_ : water_drag_;
+    const auto& L = w.layers[layer];
+    return L.m[i] / L.rho[i] * drag[i].coefficient * (drag[i].partner - L.v[i]);
+  }
 
   std::vector<Stage<D>> stages(const World<D>& w) override {
     const std::string soil = w.layers[soil_].name(), water = w.layers[water_].name();
+    std::vector<std::string> law_writes{soil + "." + kHydraulicConductivity};
+    if (inertial_) law_writes.push_back(soil + "." + kInertialCoefficient);
+    Stage<D> law{"seepage: conductivity from the law at the soil",
+                 soil,
+                 {},
+                 {},
+                 fields_of(soil, {"rho"}),
+                 law_writes,
+                 [this](World<D>& world) { resistance(world); }};
     Stage<D> at_water{"seepage: porosity and drag at the water",
                       water,
                       {},
@@ -58,7 +85,9 @@ class SeepageCoupling final : public Component<D> {
                       fields_of(water, {"x"}),
                       {water + "." + kPorosity, "seepage.water_drag"},
                       [this](World<D>& world) { water_side(world); }};
-    at_water.from(soil, {"x", "v", "m", "rho"});
+    std::vector<std::string> at_soil_particles{"x", "v", "m", "rho", kHydraulicConductivity};
+    if (inertial_) at_soil_particles.push_back(kInertialCoefficient);
+    at_water.from(soil, at_soil_particles);
     for (std::size_t k : walls_) at_water.from(w.layers[k].name(), {"x", "m", "rho"});
     Stage<D> at_soil{"seepage: pore pressure, buoyancy and drag at the soil",
                      soil,
@@ -69,23 +98,62 @@ class SeepageCoupling final : public Component<D> {
                      [this](World<D>& world) { soil_side(world); }};
     at_soil.from(water, {"x", "v", "m", "rho", "p"});
     for (std::size_t k : water_walls_) at_soil.from(w.layers[k].name(), {"x", "m", "rho", "p"});
-    return {std::move(at_water), std::move(at_soil)};
+    return {std::move(law), std::move(at_water), std::move(at_soil)};
   }
 
   // The water, placed at its intrinsic density, takes its partial density n rho_w from the
   // porosity where it is: at the start, and where water particles enter during a run.
-  void start(World<D>& w) override { partial_density(w, 0); }
+  void start(World<D>& w) override {
+    resistance(w);
+    partial_density(w, 0);
+  }
   void added(World<D>& w, std::size_t layer, std::size_t first) override {
+    if (layer != water_ && layer != soil_) return;
+    resistance(w);
     if (layer == water_) partial_density(w, first);
+  }
+
+  // The law's k (and b) at every soil particle from its porosity, and gamma_w / k for the loops.
+  void resistance(World<D>& w) {
+    auto& S = w.layers[soil_];
+    const std::size_t n = S.size();
+    porosity_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) porosity_[i] = 1.0 - S.rho[i] / p_.grain_density;
+    auto& k = S.scalar(kHydraulicConductivity);
+    double* b = inertial_ ? S.scalar(kInertialCoefficient).data() : nullptr;
+    constexpr std::size_t batch = 256;
+    const long batches = static_cast<long>((n + batch - 1) / batch);
+#pragma omp parallel for schedule(static)
+    for (long c = 0; c < batches; ++c) {
+      const std::size_t i0 = static_cast<std::size_t>(c) * batch;
+      const std::size_t count = std::min(batch, n - i0);
+      law_->resistance({{porosity_.data() + i0, count}, p_.water_density},
+                       {{k.data() + i0, count}, {b ? b + i0 : nullptr, b ? count : 0}});
+    }
+    darcy_factor_.resize(n);
+    const double gamma_w = p_.water_density * kStandardGravity;
+    for (std::size_t i = 0; i < n; ++i) darcy_factor_[i] = gamma_w / k[i];
   }
 
   // The porosity of the water particles, before the water's pressure is computed from it, and
   // in the same water <- soil loop the water's drag.
   void water_side(World<D>& w) {
+    if (inertial_)
+      water_side_with<true>(w);
+    else
+      water_side_with<false>(w);
+  }
+  template <bool Inertial>
+  void water_side_with(World<D>& w) {
     auto& Wt = w.layers[water_];
+    auto& S = w.layers[soil_];
     water_drag_.resize(Wt.owned());
-    const WaterSide in{Wt.scalar(kPorosity), water_drag_, p_.grain_density, gamma_over_k()};
-    SourcesOf<D, typename WaterSide::FromSoil> soil{{{soil_, &w.layers[soil_]}, {&in}}};
+    const WaterSide in{Wt.scalar(kPorosity), water_drag_};
+    using FromSoil = typename WaterSide::template FromSoil<Inertial>;
+    const FromSoil from_soil{&Wt, darcy_factor_.data(),
+                             Inertial ? S.scalar(kInertialCoefficient).data() : nullptr,
+                             p_.grain_density, p_.water_density * kStandardGravity};
+    SourcesOf<D, FromSoil> soil{{{soil_, &S}, from_soil}};
     SourcesOf<D, typename WaterSide::FromWall> walls;
     for (std::size_t k : walls_) walls.push_back({{k, &w.layers[k]}, {}});
     gather<D>(w.neighbours, water_, Wt, w.kernel, in, soil, walls);
@@ -93,12 +161,26 @@ class SeepageCoupling final : public Component<D> {
 
   // Buoyancy on the soil, and the soil's drag (after the water's pressure: it needs p_w).
   void soil_side(World<D>& w) {
+    if (inertial_)
+      soil_side_with<true>(w);
+    else
+      soil_side_with<false>(w);
+  }
+  template <bool Inertial>
+  void soil_side_with(World<D>& w) {
     auto& S = w.layers[soil_];
     auto& Wt = w.layers[water_];
     soil_drag_.resize(S.owned());
-    const SoilSide ss{S, S.scalar(kPorePressure), soil_drag_, p_.grain_density, gamma_over_k()};
-    SourcesOf<D, typename SoilSide::FromWater> water{{{water_, &Wt}, {}}};
-    SourcesOf<D, typename SoilSide::FromWall> walls;
+    using Side = SoilSide<Inertial>;
+    const Side ss{S,
+                  S.scalar(kPorePressure),
+                  soil_drag_,
+                  darcy_factor_.data(),
+                  Inertial ? S.scalar(kInertialCoefficient).data() : nullptr,
+                  p_.grain_density,
+                  p_.water_density * kStandardGravity};
+    SourcesOf<D, typename Side::FromWater> water{{{water_, &Wt}, {}}};
+    SourcesOf<D, typename Side::FromWall> walls;
     for (std::size_t k : water_walls_) walls.push_back({{k, &w.layers[k]}, {}});
     gather<D>(w.neighbours, soil_, S, w.kernel, ss, water, walls);
   }
@@ -121,12 +203,6 @@ class SeepageCoupling final : public Component<D> {
   }
 
  private:
-  // k is a hydraulic conductivity: gamma_w takes standard gravity whatever the case's body
-  // force (a test without gravity still drains).
-  double gamma_over_k() const {
-    return p_.water_density * kStandardGravity / p_.hydraulic_conductivity;
-  }
-
   void partial_density(World<D>& w, std::size_t first) {
     water_side(w);
     auto& Wt = w.layers[water_];
@@ -182,7 +258,10 @@ class SeepageCoupling final : public Component<D> {
   }
 
   // Soil i from water j: pore pressure (Shepard), buoyancy -(1/rho_s) sum V_j (p_j - p_i) grad W,
-  // drag n_i^2 gamma_w / k sum V_j W toward sum V_j v_j W / sum V_j W.
+  // drag n_i^2 gamma_w (1 / k_i + b_i n_i |v_w - v_i|) sum V_j W toward the mean water velocity
+  // v_w = sum V_j v_j W / sum V_j W. (k is a hydraulic conductivity: gamma_w takes standard
+  // gravity whatever the case's body force, so a test without gravity still drains.)
+  template <bool Inertial>
   struct SoilSide {
     struct Acc {
       double cover = 0.0, pw = 0.0, drag_cover = 0.0, wall_cover = 0.0;
@@ -191,7 +270,9 @@ class SeepageCoupling final : public Component<D> {
     ParticleSet<D>& soil;
     std::vector<double>& pore_pressure;
     std::vector<Drag>& drag;
-    double grain_density, gamma_over_k;
+    const double* darcy_factor;  // gamma_w / k
+    const double* inertial;      // b; null unless Inertial
+    double grain_density, gamma_w;
     Acc initialize(std::size_t) const { return {}; }
     // The pore pressure field from water and walls alike.
     static double pressure_sums(Acc& acc, const Source<D>& s, std::uint32_t j, const Pair<D>& pr) {
@@ -228,9 +309,15 @@ class SeepageCoupling final : public Component<D> {
       pore_pressure[i] = p;
       soil.a[i] -= (acc.p_grad - p * acc.grad) / grain_density;
       const double n = 1.0 - soil.rho[i] / grain_density;
-      drag[i] = acc.drag_cover > 0.0
-                    ? Drag{n * n * gamma_over_k * acc.drag_cover, acc.vw / acc.drag_cover}
-                    : Drag{};
+      if (!(acc.drag_cover > 0.0)) {
+        drag[i] = {};
+        return;
+      }
+      const Vec<D> water_velocity = acc.vw / acc.drag_cover;
+      double factor = darcy_factor[i];
+      if constexpr (Inertial)
+        factor += gamma_w * inertial[i] * n * (water_velocity - soil.v[i]).norm();
+      drag[i] = Drag{n * n * factor * acc.drag_cover, water_velocity};
     }
   };
 
@@ -246,19 +333,23 @@ class SeepageCoupling final : public Component<D> {
     };
     std::vector<double>& porosity;
     std::vector<Drag>& drag;
-    double grain_density, gamma_over_k;
     Acc initialize(std::size_t) const { return {}; }
+    template <bool Inertial>
     struct FromSoil {
-      const WaterSide* side;
-      void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
+      const ParticleSet<D>* water;
+      const double* darcy_factor;  // gamma_w / k of each soil particle
+      const double* inertial;      // b of each soil particle; null unless Inertial
+      double grain_density, gamma_w;
+      void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
                     const Pair<D>& pr) const {
         const auto& o = *s.set;
         const double vw = o.m[j] / o.rho[j] * pr.w;
-        const double n = 1.0 - o.rho[j] / side->grain_density;
-        const double c = n * n * side->gamma_over_k * vw;
+        const double n = 1.0 - o.rho[j] / grain_density;
+        double factor = darcy_factor[j];
+        if constexpr (Inertial) factor += gamma_w * inertial[j] * n * (water->v[i] - o.v[j]).norm();
+        const double c = n * n * factor * vw;
         acc.soil_cover += vw;
-        acc.solid +=
-            vw * o.rho[j] / side->grain_density;  // V_j (1 - n_j) W, 1 - n_j = rho_j / rho_s
+        acc.solid += vw * o.rho[j] / grain_density;  // V_j (1 - n_j) W, 1 - n_j = rho_j / rho_s
         acc.c += c;
         acc.cv += c * o.v[j];
       }
@@ -285,7 +376,10 @@ class SeepageCoupling final : public Component<D> {
   std::size_t soil_, water_;
   std::vector<std::size_t> walls_, water_walls_;
   SeepageParameters p_;
-  std::vector<Drag> soil_drag_, water_drag_;  // rate evaluation -> implicit_velocity
+  std::unique_ptr<SeepageLaw> law_;
+  bool inertial_;
+  std::vector<double> porosity_, darcy_factor_;  // of the soil particles, from the law stage
+  std::vector<Drag> soil_drag_, water_drag_;     // rate evaluation -> implicit_velocity
 };
 
 }  // namespace geosph

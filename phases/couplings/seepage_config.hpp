@@ -37,7 +37,7 @@ std::unique_ptr<SeepageCoupling<D>> make_seepage_coupling(const Config& c,
   const Config lc = c.child("law");
   const std::string model = lc.string("model", "darcy");
   if (!ctx.seepage_laws.contains(model)) lc.fail("model", ctx.seepage_laws.unknown_message(model));
-  SeepageLaw law;
+  std::unique_ptr<SeepageLaw> law;
   try {
     law = ctx.seepage_laws.create(model, lc);
   } catch (const ConfigError& e) {
@@ -46,7 +46,6 @@ std::unique_ptr<SeepageCoupling<D>> make_seepage_coupling(const Config& c,
   SeepageParameters p;
   p.grain_density = soil->grain_density();
   p.water_density = water->eos().reference_density();
-  p.hydraulic_conductivity = law.hydraulic_conductivity;
   // Walls that hold both layers continue the soil's porosity into themselves.
   std::vector<std::size_t> soil_walls;
   for (const auto& held : ctx.walls)
@@ -54,7 +53,7 @@ std::unique_ptr<SeepageCoupling<D>> make_seepage_coupling(const Config& c,
   water->make_porous(world.layers[water->layer()]);
   soil->set_pore_fluid_density(p.water_density);
   auto coupling = std::make_unique<SeepageCoupling<D>>(soil->layer(), water->layer(), soil_walls,
-                                                       water->dummy_walls(), p);
+                                                       water->dummy_walls(), p, std::move(law));
   coupling->declare_fields(world.layers[soil->layer()]);
   ctx.overlapping = true;
   return coupling;

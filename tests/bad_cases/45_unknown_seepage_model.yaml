@@ -1,4 +1,4 @@
-# expect: key 'couplings.0.law.model': unknown seepage model 'ergun'; valid: darcy
+# expect: key 'couplings.0.law.model': unknown seepage model 'darcey' (did you mean 'darcy'?); valid: darcy, ergun, forchheimer
 name: bad
 particles: {dx: 0.05}
 time: {end: 0.1}
@@ -18,4 +18,4 @@ phases:
 couplings:
   - model: seepage
     between: [soil, water]
-    law: {model: ergun, hydraulic_conductivity: 1.0e-3}
+    law: {model: darcey, hydraulic_conductivity: 1.0e-3}

@@ -1,0 +1,150 @@
+// The seepage coupling on a few particles: a uniform soil lattice and pore water on the same
+// points, water moving through soil at rest, one rate evaluation. Porosity, drag sign, magnitude
+// and momentum balance, the inertial term, the Shepard pore pressure; the seepage laws.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "apps/case/case_builder.hpp"
+#include "phases/couplings/seepage.hpp"
+#include "phases/couplings/seepage_laws.hpp"
+
+using namespace geosph;
+
+namespace {
+constexpr double kDx = 0.1, kPorosityOfSoil = 0.4, kFlow = 0.01, kK = 1e-3;
+
+std::string case_text(const std::string& law) {
+  return R"(name: lattice
+particles: {dx: 0.1}
+gravity: [0, -9.81]
+time: {end: 0.1}
+phases:
+  - {name: water, model: water, eos: {model: tait, sound_speed: 20},
+     blocks: [{min: [0, 0], max: [1, 1], velocity: [0.01, 0]}]}
+  - {name: soil, model: soil, grain_density: 2650, porosity: 0.4,
+     law: {model: linear_elastic, young_modulus: 1.0e7}, initial_stress: {model: none},
+     blocks: [{min: [0, 0], max: [1, 1]}]}
+couplings:
+  - {model: seepage, between: [soil, water], law: )" +
+         law + "}\n";
+}
+
+struct Lattice {
+  std::unique_ptr<Case<2>> cs;
+  SeepageCoupling<2>* seepage = nullptr;
+  std::size_t water = 0, soil = 0;
+  const ParticleSet<2>& layer(std::size_t l) const { return cs->sim.world.layers[l]; }
+  // At least a kernel's support (2h = 0.26) from every edge.
+  bool interior(const Vec<2>& x) const {
+    return x[0] > 0.3 && x[0] < 0.7 && x[1] > 0.3 && x[1] < 0.7;
+  }
+};
+
+Lattice build(const std::string& law) {
+  Lattice t;
+  t.cs =
+      build_case<2>(Config::load_string(case_text(law), "lattice.yaml"), builtin_registries<2>());
+  for (auto& c : t.cs->sim.components)
+    if (auto* s = dynamic_cast<SeepageCoupling<2>*>(c.get())) t.seepage = s;
+  t.water = t.cs->sim.world.layer_index("water");
+  t.soil = t.cs->sim.world.layer_index("soil");
+  t.cs->sim.initialize();  // the first rate evaluation
+  return t;
+}
+}  // namespace
+
+TEST(SeepageCoupling, PorosityOfAUniformLatticeIsTheSoils) {
+  auto t = build("{model: darcy, hydraulic_conductivity: 1.0e-3}");
+  const auto& W = t.layer(t.water);
+  int inside = 0;
+  for (std::size_t i = 0; i < W.size(); ++i) {
+    if (!t.interior(W.x[i])) continue;
+    ++inside;
+    EXPECT_NEAR(W.scalar(kPorosity)[i], kPorosityOfSoil, 0.005) << W.x[i].transpose();
+    // Pore water at its partial density n rho_w, rho_w hydrostatic by Tait (c0 = 20 m/s).
+    const double p = 1000.0 * 9.81 * (1.0 - W.x[i][1]);
+    const double rho_w = 1000.0 * std::pow(1.0 + 7.0 * p / (1000.0 * 20.0 * 20.0), 1.0 / 7.0);
+    EXPECT_NEAR(W.rho[i] / W.scalar(kPorosity)[i], rho_w, 1e-9 * rho_w);
+  }
+  EXPECT_EQ(inside, 16);
+}
+
+TEST(SeepageCoupling, DragOpposesTheRelativeFlowEqualAndOpposite) {
+  auto t = build("{model: darcy, hydraulic_conductivity: 1.0e-3}");
+  const auto& w = t.cs->sim.world;
+  Vec<2> on_water = Vec<2>::Zero(), on_soil = Vec<2>::Zero();
+  double scale = 0.0;
+  for (std::size_t l : {t.water, t.soil})
+    for (std::size_t i = 0; i < t.layer(l).size(); ++i) {
+      const Vec<2> f = t.seepage->drag_force(w, l, i);
+      (l == t.water ? on_water : on_soil) += f;
+      scale += f.norm();
+      if (l == t.water) {
+        EXPECT_LT(f[0], 0.0);  // the water is held back
+      } else if (f.norm() > 0.0) {
+        EXPECT_GT(f[0], 0.0);  // the soil is pushed along
+      }
+      const Vec<2> x = t.layer(l).x[i];
+      if (l == t.water && t.interior(x)) {
+        // R = n^2 gamma_w (v_w - v_s) / k per unit mixture volume, dx^2 of it per particle.
+        const double expected = kPorosityOfSoil * kPorosityOfSoil * 1000 * 9.81 * kFlow / kK;
+        EXPECT_NEAR(-f[0] / (kDx * kDx), expected, 0.02 * expected) << x.transpose();
+        EXPECT_NEAR(f[1], 0.0, 1e-9 * expected);
+      }
+    }
+  ASSERT_GT(scale, 0.0);
+  EXPECT_LT((on_water + on_soil).norm(), 1e-12 * scale);
+}
+
+TEST(SeepageCoupling, InertialTermScalesTheDragByOnePlusBnVk) {
+  const auto darcy = build("{model: darcy, hydraulic_conductivity: 1.0e-3}");
+  const double b = 2000.0;  // s^2/m^2
+  const auto forch = build(
+      "{model: forchheimer, hydraulic_conductivity: 1.0e-3, "
+      "inertial_coefficient: 2000}");
+  const auto& W = darcy.layer(darcy.water);
+  for (std::size_t i = 0; i < W.size(); ++i) {
+    const double fd = darcy.seepage->drag_force(darcy.cs->sim.world, darcy.water, i)[0];
+    const double ff = forch.seepage->drag_force(forch.cs->sim.world, forch.water, i)[0];
+    // Every pair has |v_w - v_s| = 0.01 m/s, and each soil particle n = 0.4.
+    EXPECT_NEAR(ff / fd, 1.0 + b * kPorosityOfSoil * kFlow * kK, 1e-9) << i;
+  }
+}
+
+TEST(SeepageCoupling, PorePressureIsTheShepardMeanOfTheWaters) {
+  auto t = build("{model: darcy, hydraulic_conductivity: 1.0e-3}");
+  const auto& S = t.layer(t.soil);
+  const auto& W = t.layer(t.water);
+  for (std::size_t i = 0; i < S.size(); ++i) {
+    if (!t.interior(S.x[i])) continue;
+    // The water particle on the same point: a symmetric lattice reproduces a linear field.
+    std::size_t j = 0;
+    while ((W.x[j] - S.x[i]).norm() > 1e-9) ++j;
+    EXPECT_GT(W.p[j], 0.0);
+    EXPECT_NEAR(S.scalar(kPorePressure)[i], W.p[j], 1e-6 * W.p[j]) << S.x[i].transpose();
+  }
+}
+
+TEST(SeepageLaws, ErgunConductivityFollowsKozenyCarmanAndDarcyIsForchheimerWithoutB) {
+  const ErgunLaw ergun(1e-3, 1e-3);
+  const std::vector<double> n{0.35, 0.45};
+  std::vector<double> k(2), b(2);
+  ergun.resistance({n, 1000.0}, {k, b});
+  // k ~ n^3 / (1 - n)^2, b ~ (1 - n) / n^3 (Ergun's two terms).
+  EXPECT_NEAR(k[1] / k[0],
+              (0.45 * 0.45 * 0.45 / (0.55 * 0.55)) / (0.35 * 0.35 * 0.35 / (0.65 * 0.65)), 1e-12);
+  EXPECT_NEAR(b[1] / b[0], (0.55 / (0.45 * 0.45 * 0.45)) / (0.65 / (0.35 * 0.35 * 0.35)), 1e-12);
+  // The Carman-Kozeny conductivity of 1 mm sand at n = 0.35: of order 1e-2 m/s.
+  EXPECT_GT(k[0], 1e-3);
+  EXPECT_LT(k[0], 1e-1);
+  EXPECT_TRUE(ergun.inertial());
+  EXPECT_FALSE(DarcyLaw(1e-3).inertial());
+  const auto d = build("{model: darcy, hydraulic_conductivity: 1.0e-3}");
+  const auto f = build(
+      "{model: forchheimer, hydraulic_conductivity: 1.0e-3, "
+      "inertial_coefficient: 0}");
+  for (std::size_t i = 0; i < d.layer(d.water).size(); ++i)
+    EXPECT_EQ(d.seepage->drag_force(d.cs->sim.world, d.water, i),
+              f.seepage->drag_force(f.cs->sim.world, f.water, i));
+}

@@ -1,0 +1,132 @@
+// Each water pair form on two particles (free water, pore water, dummy wall, repulsive wall),
+// and the free and pore forms in hydrostatic balance on a lattice.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "apps/case/case_builder.hpp"
+#include "phases/water/water_phase.hpp"
+
+using namespace geosph;
+
+namespace {
+struct TwoParticles {
+  ParticleSet<2> L{"water"};
+  WaterParameters prm;
+  CubicSpline<2> kernel{0.13};
+  TwoParticles() {
+    L.push_back(Vec<2>(0.0, 0.0), Vec<2>(0.1, 0.0), 0.01 * 1002.0, 1002.0);
+    L.push_back(Vec<2>(0.08, 0.03), Vec<2>(-0.2, 0.05), 0.01 * 997.0, 997.0);
+    L.p = {1500.0, 800.0};
+    L.add_scalar(kPorosity, 1.0);
+    L.scalar(kPorosity) = {0.4, 0.5};
+  }
+  Pair<2> pair(std::size_t i, std::size_t j) const {
+    const Vec<2> xij = L.x[i] - L.x[j];
+    const double r = xij.norm();
+    return {xij, r, kernel.w(r), xij * kernel.dw_over_r(r)};
+  }
+  WaterPairContext<2> context() const {
+    return {&L, &prm, L.scalar(kPorosity).data(), Vec<2>(0, -9.81), 0.13, 20.0, 1000.0};
+  }
+  template <class Pairs>
+  WaterAcc<2> on(std::size_t i, const Pairs& pairs) const {
+    WaterAcc<2> acc;
+    pairs.interact(acc, i, Source<2>{0, &L}, static_cast<std::uint32_t>(1 - i), pair(i, 1 - i));
+    return acc;
+  }
+};
+}  // namespace
+
+TEST(WaterPairs, FreeFormConservesMomentumPairwise) {
+  TwoParticles t;
+  t.prm.alpha = 0.0;  // the pressure part; viscosity is symmetric too, checked below
+  const FreeWaterPairs<2, true> pairs{t.context()};
+  const auto a0 = t.on(0, pairs), a1 = t.on(1, pairs);
+  EXPECT_LT((t.L.m[0] * a0.a + t.L.m[1] * a1.a).norm(), 1e-12 * (t.L.m[0] * a0.a).norm());
+  // Compression (p > 0) pushes particle 0 away from particle 1.
+  EXPECT_LT(a0.a.dot(t.L.x[1] - t.L.x[0]), 0.0);
+  t.prm.alpha = 0.1;
+  const FreeWaterPairs<2, true> viscous{t.context()};
+  const auto b0 = t.on(0, viscous), b1 = t.on(1, viscous);
+  EXPECT_LT((t.L.m[0] * b0.a + t.L.m[1] * b1.a).norm(), 1e-12 * (t.L.m[0] * b0.a).norm());
+  // The particles approach: viscosity adds repulsion beyond the pressure's.
+  EXPECT_LT(b0.a.dot(t.L.x[1] - t.L.x[0]), a0.a.dot(t.L.x[1] - t.L.x[0]));
+}
+
+TEST(WaterPairs, PoreFormUsesMixtureVolumesAndTheIntrinsicDensity) {
+  TwoParticles t;
+  t.prm.alpha = 0.0;
+  const PoreWaterPairs<2, true> pairs{t.context()};
+  const auto acc = t.on(0, pairs);
+  const auto pr = t.pair(0, 1);
+  const double vol_j = t.L.m[1] / t.L.rho[1], rho_w0 = t.L.rho[0] / 0.4;
+  const Vec<2> expected = -vol_j * (t.L.p[0] + t.L.p[1]) / rho_w0 * pr.grad_w;
+  EXPECT_LT((acc.a - expected).norm(), 1e-12 * expected.norm());
+  // Continuity on the partial density: rho_i V_j v_ij . grad W.
+  EXPECT_NEAR(acc.drho, t.L.rho[0] * vol_j * (t.L.v[0] - t.L.v[1]).dot(pr.grad_w), 1e-12);
+}
+
+TEST(WaterPairs, DummyWallFormsHaveNoXsphAndSlipWhenAsked) {
+  TwoParticles t;
+  const auto free_fluid = t.on(0, FreeWaterPairs<2, true>{t.context()});
+  const auto free_wall = t.on(0, FreeWaterPairs<2, false>{t.context()});
+  const auto pore_wall = t.on(0, PoreWaterPairs<2, false>{t.context()});
+  EXPECT_NE(free_fluid.shift.norm(), 0.0);
+  EXPECT_EQ(free_wall.shift.norm(), 0.0);
+  EXPECT_EQ(pore_wall.shift.norm(), 0.0);
+  EXPECT_LT((free_fluid.a - free_wall.a).norm(), 1e-12 * free_fluid.a.norm());  // no slip
+  t.prm.wall_no_slip = false;
+  const auto slip = t.on(0, FreeWaterPairs<2, false>{t.context()});
+  t.prm.alpha = 0.0;
+  const auto inviscid = t.on(0, FreeWaterPairs<2, true>{t.context()});
+  EXPECT_LT((slip.a - inviscid.a).norm(), 1e-12 * inviscid.a.norm());
+}
+
+TEST(WaterPairs, RepulsiveWallIsMonaghans) {
+  TwoParticles t;
+  const RepulsiveWall wall{0, 50.0, 0.1};
+  const auto acc = t.on(0, RepulsivePairs<2>{wall});
+  const auto pr = t.pair(0, 1);
+  const double q = 0.1 / pr.r;
+  const Vec<2> expected = 50.0 * (std::pow(q, 12) - std::pow(q, 4)) / (pr.r * pr.r) * pr.xij;
+  EXPECT_LT((acc.a - expected).norm(), 1e-12 * expected.norm());
+  const RepulsiveWall short_range{0, 50.0, 0.05};  // beyond r0 = 0.05: nothing
+  EXPECT_EQ(t.on(0, RepulsivePairs<2>{short_range}).a.norm(), 0.0);
+}
+
+// Hydrostatic water on a lattice: away from its edges the pressure gradient holds the weight,
+// in the free form and in the pore form at n = 1 alike.
+TEST(WaterPairs, FreeAndPoreFormsHoldHydrostaticWater) {
+  const char* text = R"(name: column
+particles: {dx: 0.1}
+gravity: [0, -9.81]
+time: {end: 0.1}
+phases:
+  - {name: water, model: water, eos: {model: tait, sound_speed: 20}, viscosity: {alpha: 0},
+     density_diffusion: 0, blocks: [{min: [0, 0], max: [1, 1]}]}
+)";
+  auto cs = build_case<2>(Config::load_string(text, "column.yaml"), builtin_registries<2>());
+  auto& w = cs->sim.world;
+  WaterPhase<2>* water = nullptr;
+  for (auto& c : cs->sim.components)
+    if (auto* p = dynamic_cast<WaterPhase<2>*>(c.get())) water = p;
+  ASSERT_NE(water, nullptr);
+  cs->sim.initialize();
+  auto& L = w.layers[0];
+  const std::vector<Vec<2>> free_form = L.a;
+  water->make_porous(L);  // porosity 1 everywhere: pore water that is free water
+  for (auto& a : L.a) a.setZero();
+  water->pressure(w);
+  water->rates(w);
+  int inside = 0;
+  for (std::size_t i = 0; i < L.size(); ++i) {
+    const Vec<2> x = L.x[i];
+    if (!(x[0] > 0.3 && x[0] < 0.7 && x[1] > 0.3 && x[1] < 0.7)) continue;
+    ++inside;
+    EXPECT_LT(free_form[i].norm(), 0.02 * 9.81) << x.transpose();
+    EXPECT_LT(L.a[i].norm(), 0.02 * 9.81) << x.transpose();
+    EXPECT_LT((L.a[i] - free_form[i]).norm(), 0.01 * 9.81) << x.transpose();
+  }
+  EXPECT_EQ(inside, 16);
+}
