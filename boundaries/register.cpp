@@ -39,9 +39,10 @@ void register_walls(WallRegistry<D>& r) {
         }
       },
       {{"layers", "-", 3, 1, 20, "rows of wall particles"},
-       {"holds", "-", 0, 0, 0, "water, soil or soil_and_water", false,
-        "water if the case has it, else soil"},
-       {"slip", "-", 0, 0, 0, "soil walls: no_slip or free_slip", false, "no_slip"},
+       ParamSpec::words("holds",
+                        "the layers it holds; several: one wall layer each on the same points",
+                        "the first phase"),
+       ParamSpec::choice("slip", {"no_slip", "free_slip"}, "no_slip", "at soil walls"),
        {"repulsive.strength", "m^2/s^2", NAN, 0.0, 1e300,
         "optional Monaghan force on top (D ~ g H)", true, "none"},
        {"repulsive.cutoff", "m", 0.0, 0.0, 1e300, "r0 of that force", true, "dx"}},

@@ -402,6 +402,7 @@ std::map<std::string, double> Config::params(const std::vector<ParamSpec>& specs
   std::map<std::string, double> out;
   if (!skip_key.empty()) mark_used(skip_key);
   for (const auto& s : specs) {
+    if (s.kind != ParamSpec::Kind::number) continue;  // the factory reads the typed kinds
     Range r{s.min, s.max, s.min_exclusive, false};
     if (s.required())
       out[s.name] = number(s.name, r);

@@ -14,7 +14,11 @@
 namespace geosph {
 
 // One parameter of a registered model: what `geosph models` prints and the loader validates.
+// A number (the constructor: a unit, a default or NaN for required, a range), or one of the
+// typed kinds made by the named constructors: a choice of words, a name, a vector, a table.
 struct ParamSpec {
+  enum class Kind { number, choice, word, words, vector, table };
+
   ParamSpec(std::string name_, std::string unit_,
             double default_value_ = std::numeric_limits<double>::quiet_NaN(),
             double min_ = -std::numeric_limits<double>::infinity(),
@@ -28,14 +32,60 @@ struct ParamSpec {
         description(std::move(description_)),
         min_exclusive(min_exclusive_),
         default_text(std::move(default_text_)) {}
+
+  // One word of `words`; `default_word` empty: required.
+  static ParamSpec choice(std::string name, std::vector<std::string> words,
+                          std::string default_word, std::string description) {
+    ParamSpec p(std::move(name), "-", 0.0, 0.0, 0.0, std::move(description), false,
+                std::move(default_word));
+    p.kind = Kind::choice;
+    p.choices = std::move(words);
+    return p;
+  }
+  // A name (a layer, a field); `default_text` empty: required.
+  static ParamSpec word(std::string name, std::string description, std::string default_text = {}) {
+    ParamSpec p(std::move(name), "-", 0.0, 0.0, 0.0, std::move(description), false,
+                std::move(default_text));
+    p.kind = Kind::word;
+    return p;
+  }
+  // A list of names (layers); `default_text` empty: required.
+  static ParamSpec words(std::string name, std::string description, std::string default_text = {}) {
+    ParamSpec p = word(std::move(name), std::move(description), std::move(default_text));
+    p.kind = Kind::words;
+    return p;
+  }
+  // `count` numbers ("D", "D-1", "2", ...) in `unit`; `default_text` empty: required.
+  static ParamSpec vector(std::string name, std::string unit, std::string count,
+                          std::string description, std::string default_text = {}) {
+    ParamSpec p(std::move(name), std::move(unit), 0.0, 0.0, 0.0, std::move(description), false,
+                std::move(default_text));
+    p.kind = Kind::vector;
+    p.count = std::move(count);
+    return p;
+  }
+  // A block of keys (`{model: ..., ...}`) or a list of them; `default_text` empty: required.
+  static ParamSpec table(std::string name, std::string description, std::string default_text = {}) {
+    ParamSpec p(std::move(name), "-", 0.0, 0.0, 0.0, std::move(description), false,
+                std::move(default_text));
+    p.kind = Kind::table;
+    return p;
+  }
+
   std::string name;
   std::string unit;
-  double default_value;  // NaN: required
+  double default_value;  // a number's; NaN: required
   double min, max;
   std::string description;
   bool min_exclusive;
-  std::string default_text;  // a default that is not a fixed number ("dx", "x")
-  bool required() const { return default_value != default_value; }
+  std::string default_text;  // a number's default that is not fixed ("dx"); the typed kinds'
+  Kind kind = Kind::number;
+  std::vector<std::string> choices;  // a choice's words
+  std::string count;                 // a vector's length
+  bool required() const {
+    if (kind == Kind::number) return default_value != default_value && default_text.empty();
+    return default_text.empty();
+  }
 };
 
 class UnknownKeyError : public std::runtime_error {

@@ -119,7 +119,8 @@ void register_results(ResultRegistry& r) {
         c.done();
         return std::make_unique<Difference>(n, a, b);
       },
-      {}, "final value of probe a minus that of probe b; keys: of: [a, b]");
+      {ParamSpec::words("of", "two probes [a, b]")},
+      "final value of probe a minus that of probe b");
   r.add(
       "relative_change",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
@@ -129,7 +130,7 @@ void register_results(ResultRegistry& r) {
         c.done();
         return std::make_unique<RelativeChange>(n, p);
       },
-      {}, "final / initial - 1 of a probe; keys: probe");
+      {ParamSpec::word("probe", "the probe")}, "final / initial - 1 of a probe");
   r.add(
       "range",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
@@ -140,7 +141,8 @@ void register_results(ResultRegistry& r) {
         c.done();
         return std::make_unique<ValueRange>(n, p, from);
       },
-      {}, "max - min of a probe for t >= from; keys: probe, from");
+      {ParamSpec::word("probe", "the probe"), {"from", "s", 0.0, 0.0, 1e300, "from this time"}},
+      "max - min of a probe for t >= from");
   r.add(
       "maximum",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
@@ -150,7 +152,8 @@ void register_results(ResultRegistry& r) {
         const double from = c.number("from", 0.0, geosph::Range::non_negative());
         return std::make_unique<Maximum>(n, p, from);
       },
-      {}, "largest value of a probe for t >= from; keys: probe, from");
+      {ParamSpec::word("probe", "the probe"), {"from", "s", 0.0, 0.0, 1e300, "from this time"}},
+      "largest value of a probe for t >= from");
   r.add(
       "reference_rms",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
@@ -168,9 +171,12 @@ void register_results(ResultRegistry& r) {
         c.done();
         return std::make_unique<ReferenceRms>(n, p, ts, vs, until, ref);
       },
-      {},
-      "RMS relative error against a reference table [[T, Z], ...]; keys: probe, time_scale, "
-      "value_scale, until, reference");
+      {ParamSpec::word("probe", "the probe"),
+       {"time_scale", "-", 1.0, 0.0, 1e300, "T = t x time_scale", true},
+       {"value_scale", "-", 1.0, 0.0, 1e300, "Z = value / value_scale", true},
+       {"until", "-", 1e300, -1e300, 1e300, "only T <= until"},
+       ParamSpec::table("reference", "rows [T, Z] of the reference curve")},
+      "RMS relative error against a reference table");
 }
 
 }  // namespace geosph

@@ -12,15 +12,15 @@ void register_phases(PhaseRegistry<D>& r) {
         return make_water_phase<D>(c, ctx.world, ctx.layer, ctx.equations_of_state);
       },
       {{"density", "kg/m^3", 1000.0, 0.0, 1e300, "reference density rho0", true},
-       {"eos", "-", 0, 0, 0, "equation of state {model: tait, sound_speed: ...}", false,
-        "required"},
+       ParamSpec::table("eos", "equation of state {model: tait, sound_speed: ...}"),
        {"viscosity.alpha", "-", 0.02, 0.0, 1e300, "Monaghan artificial viscosity, linear"},
        {"viscosity.beta", "-", 0.0, 0.0, 1e300, "Monaghan artificial viscosity, quadratic"},
        {"xsph", "-", 0.001, 0.0, 1.0, "XSPH epsilon"},
        {"density_diffusion", "-", 0.1, 0.0, 1.0, "delta-SPH coefficient (0: off)"},
-       {"wall_slip", "-", 0, 0, 0, "no_slip or free_slip at dummy walls", false, "no_slip"},
-       {"initial_pressure", "-", 0, 0, 0, "hydrostatic or none", false, "hydrostatic"},
-       {"blocks", "m", 0, 0, 0, "list of {min, max, velocity, surface}", false, "required"}},
+       ParamSpec::choice("wall_slip", {"no_slip", "free_slip"}, "no_slip", "at dummy walls"),
+       ParamSpec::choice("initial_pressure", {"hydrostatic", "none"}, "hydrostatic",
+                         "hydrostatic: the density of the pressure below the block's top"),
+       ParamSpec::table("blocks", "list of {min, max, velocity, surface}")},
       "weakly compressible water (seed paper): continuity, momentum, artificial viscosity, XSPH, "
       "delta-SPH; pore water where a seepage coupling joins it to a soil");
   r.add(
@@ -28,23 +28,24 @@ void register_phases(PhaseRegistry<D>& r) {
       [](const Config& c, PhaseContext<D>& ctx) -> std::unique_ptr<Phase<D>> {
         return make_soil_phase<D>(c, ctx.world, ctx.layer, ctx.soil_models);
       },
-      {{"density", "kg/m^3", 0, 0.0, 1e300, "dry bulk density (or porosity and grain_density)",
-        true, "required"},
-       {"porosity", "-", 0, 0.0, 1.0, "n, with grain_density: the partial density (1 - n) rho_s",
+      {{"density", "kg/m^3", NAN, 0.0, 1e300,
+        "dry bulk density (required unless porosity and grain_density are given)", true, "none"},
+       {"porosity", "-", NAN, 0.0, 1.0, "n, with grain_density: the partial density (1 - n) rho_s",
         true, "none"},
-       {"grain_density", "kg/m^3", 0, 0.0, 1e300, "rho_s", true, "none"},
-       {"law", "-", 0, 0, 0, "soil model {model: drucker_prager, ...}", false, "required"},
+       {"grain_density", "kg/m^3", NAN, 0.0, 1e300, "rho_s", true, "none"},
+       ParamSpec::table("law", "soil model {model: drucker_prager, ...}"),
        {"viscosity.alpha", "-", 0.1, 0.0, 1e300, "Monaghan artificial viscosity, linear"},
        {"viscosity.beta", "-", 0.0, 0.0, 1e300, "Monaghan artificial viscosity, quadratic"},
        {"artificial_stress.epsilon", "-", 0.5, 0.0, 1.0, "Gray et al. (0: off)"},
        {"artificial_stress.exponent", "-", 2.55, 1.0, 10.0, "n of (W / W(dx))^n"},
        {"damping.coefficient", "-", 0.0, 0.0, 1.0, "xi of -xi sqrt(E / (rho h^2)) v"},
        {"damping.until", "s", 0.0, 0.0, 1e300, "damping acts before this time"},
-       {"initial_stress.model", "-", 0, 0, 0, "k0 or none", false, "k0"},
+       ParamSpec::choice("initial_stress.model", {"k0", "none"}, "k0",
+                         "k0: geostatic, sigma_h = K0 sigma_v"),
        {"initial_stress.k0", "-", 0, 0.0, 10.0, "K0", false, "nu / (1 - nu)"},
        {"initial_stress.water_table", "m", 0, -1e300, 1e300, "buoyant weight below it", false,
         "none"},
-       {"blocks", "m", 0, 0, 0, "list of {min, max, velocity, surface}", false, "required"}},
+       ParamSpec::table("blocks", "list of {min, max, velocity, surface}")},
       "soil skeleton (Bui et al. 2008): stress SPH with a law of the soil-model registry, "
       "artificial viscosity and stress, K0 start");
 }

@@ -94,8 +94,13 @@ TEST(Plugins, RegistersALawThatIsNotBuiltIn) {
   EXPECT_EQ(params[2].name, "undrained_shear_strength");
   const std::string listing = describe_models({VON_MISES_PLUGIN});
   EXPECT_NE(listing.find("von_mises"), std::string::npos);
-  EXPECT_NE(listing.find("undrained_shear_strength [Pa] required"), std::string::npos);
+  EXPECT_NE(listing.find("undrained_shear_strength [Pa], required"), std::string::npos);
   EXPECT_EQ(describe_models().find("von_mises"), std::string::npos);
+  // Words print as words: a choice lists them.
+  EXPECT_NE(listing.find("matching: one of mohr_coulomb_plane_strain | seed_paper, default "
+                         "mohr_coulomb_plane_strain"),
+            std::string::npos);
+  EXPECT_NE(listing.find("eos: a table, required"), std::string::npos);
 }
 
 // The law from the library governs the run: a strong column stands, a weak one slumps.

@@ -35,3 +35,15 @@ TEST(Registry, UnknownKeySuggestsAndListsValidOnes) {
     EXPECT_STREQ(e.what(), "unknown doubler 'xyzzy-long-name'; valid: thrice, twice");
   }
 }
+
+TEST(ParamSpec, TypedKindsSayWhatTheyTake) {
+  const auto slip = ParamSpec::choice("slip", {"no_slip", "free_slip"}, "no_slip", "at walls");
+  EXPECT_EQ(slip.kind, ParamSpec::Kind::choice);
+  EXPECT_FALSE(slip.required());
+  EXPECT_EQ(slip.choices, (std::vector<std::string>{"no_slip", "free_slip"}));
+  EXPECT_TRUE(ParamSpec::table("law", "a soil model").required());
+  EXPECT_TRUE(ParamSpec::vector("at", "m", "D", "a point").required());
+  EXPECT_FALSE(ParamSpec::vector("at", "m", "D", "a point", "the whole layer").required());
+  EXPECT_TRUE(ParamSpec("k", "m/s").required());
+  EXPECT_FALSE(ParamSpec("band", "m", 0.0, 0.0, 1e300, "", false, "dx").required());
+}

@@ -116,14 +116,38 @@ void describe(std::ostringstream& os, const R& reg) {
   for (const auto& [key, e] : reg.entries()) {
     os << "  " << key << (e.description.empty() ? "" : "  -- " + e.description) << "\n";
     for (const auto& p : e.params) {
-      os << "      " << p.name << " [" << p.unit << "]";
-      if (!p.default_text.empty())
-        os << " default " << p.default_text;
-      else if (p.required())
-        os << " required";
+      using Kind = ParamSpec::Kind;
+      os << "      " << p.name;
+      switch (p.kind) {
+        case Kind::number:
+          os << " [" << p.unit << "]";
+          break;
+        case Kind::choice: {
+          os << ": one of";
+          for (std::size_t k = 0; k < p.choices.size(); ++k)
+            os << (k ? " | " : " ") << p.choices[k];
+          break;
+        }
+        case Kind::word:
+          os << ": a name";
+          break;
+        case Kind::words:
+          os << ": a list of names";
+          break;
+        case Kind::vector:
+          os << ": " << p.count << " numbers [" << p.unit << "]";
+          break;
+        case Kind::table:
+          os << ": a table";
+          break;
+      }
+      if (p.required())
+        os << ", required";
+      else if (!p.default_text.empty())
+        os << ", default " << p.default_text;
       else
-        os << " default " << p.default_value;
-      if (!p.description.empty()) os << "  " << p.description;
+        os << ", default " << p.default_value;
+      if (!p.description.empty()) os << "  -- " << p.description;
       os << "\n";
     }
   }

@@ -38,8 +38,8 @@ class DruckerPrager final : public SoilModel {
             {"cohesion", "Pa", 0.0, 0.0, 1e12, "c"},
             {"friction_angle", "deg", NAN, 0.0, 89.999, "phi, in [0, 90)"},
             {"dilatancy_angle", "deg", 0.0, 0.0, 89.999, "psi, in [0, phi]"},
-            {"matching", "-", 0.0, 0.0, 0.0, "mohr_coulomb_plane_strain or seed_paper", false,
-             "mohr_coulomb_plane_strain"}};
+            ParamSpec::choice("matching", {"mohr_coulomb_plane_strain", "seed_paper"},
+                              "mohr_coulomb_plane_strain", "how alpha and k follow c and phi")};
   }
 
   std::vector<std::string> state_variables() const override { return {"plastic_strain"}; }

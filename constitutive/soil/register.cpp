@@ -16,9 +16,7 @@ void register_soil_models(SoilModelRegistry& r) {
       [](const Config& c) -> std::unique_ptr<SoilModel> {
         const std::string matching = c.choice("matching", "mohr_coulomb_plane_strain",
                                               {"mohr_coulomb_plane_strain", "seed_paper"});
-        auto specs = DruckerPrager::parameters();
-        specs.pop_back();  // matching is a word, read above
-        auto p = c.params(specs);
+        auto p = c.params(DruckerPrager::parameters());
         if (p["dilatancy_angle"] > p["friction_angle"])
           c.fail("dilatancy_angle", "must not exceed friction_angle (" +
                                         std::to_string(p["friction_angle"]) + " deg)");

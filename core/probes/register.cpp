@@ -28,7 +28,7 @@ void register_probes(ProbeRegistry<D>& r) {
         const double band = c.number("band", w.dx, Range::positive());
         return std::make_unique<SurfaceHeightProbe<D>>(c.string("name"), layer, pos, band, w.dx);
       },
-      {{"at", "m", NAN, -1e300, 1e300, "horizontal position (D-1 numbers)"},
+      {ParamSpec::vector("at", "m", "D-1", "horizontal position"),
        {"band", "m", 0.0, 0.0, 1e300, "width of the sampled band", false, "dx"}},
       "free-surface height of a layer above a horizontal position");
   r.add(
@@ -42,7 +42,10 @@ void register_probes(ProbeRegistry<D>& r) {
         return std::make_unique<FrontProbe<D>>(c.string("name"), layer, axis[0] - 'x', origin,
                                                w.dx);
       },
-      {{"axis", "-", 0.0, 0, 0, "x, y or z", false, "x"},
+      {ParamSpec::choice(
+           "axis",
+           D == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"},
+           "x", "the axis of the front"),
        {"origin", "m", 0.0, -1e300, 1e300, "front measured from here"}},
       "furthest extent of a layer along an axis");
   r.add(
@@ -51,8 +54,7 @@ void register_probes(ProbeRegistry<D>& r) {
         const auto layer = probe_layer(c, w);
         return std::make_unique<PressureProbe<D>>(c.string("name"), layer, c.vec<D>("at"));
       },
-      {{"at", "m", NAN, -1e300, 1e300, "point (D numbers)"}},
-      "Shepard-interpolated pressure at a point");
+      {ParamSpec::vector("at", "m", "D", "point")}, "Shepard-interpolated pressure at a point");
   r.add(
       "hydrostatic_error",
       [](const Config& c, const World<D>& w) -> Ptr {
@@ -89,8 +91,8 @@ void register_probes(ProbeRegistry<D>& r) {
                      hi = c.vec<D>("max") + Vec<D>::Constant(margin);
         return std::make_unique<OutsideCountProbe<D>>(c.string("name"), layer, lo, hi);
       },
-      {{"min", "m", NAN, -1e300, 1e300, "box corner (D numbers)"},
-       {"max", "m", NAN, -1e300, 1e300, "box corner (D numbers)"},
+      {ParamSpec::vector("min", "m", "D", "box corner"),
+       ParamSpec::vector("max", "m", "D", "box corner"),
        {"margin_spacings", "dx", 0.0, 0.0, 1e300,
         "the box grows by this many spacings (0.5: the first wall row)"}},
       "number of particles of a layer outside a box: leaks through walls");
@@ -115,9 +117,8 @@ void register_probes(ProbeRegistry<D>& r) {
         }
         return std::make_unique<DisplacementProbe<D>>(c.string("name"), layer, id);
       },
-      {{"at", "m", 0.0, -1e300, 1e300,
-        "follow the particle that starts nearest this point (D numbers)", false,
-        "largest over the layer"}},
+      {ParamSpec::vector("at", "m", "D", "follow the particle that starts nearest this point",
+                         "largest over the layer")},
       "displacement magnitude |x - x0| of a soil layer: the largest, or one particle's");
   r.add(
       "failure_line_angle",
@@ -137,7 +138,9 @@ void register_probes(ProbeRegistry<D>& r) {
         return std::make_unique<FailureLineAngleProbe<D>>(c.string("name"), layer, axis[0] - 'x',
                                                           direction, from, to, threshold, w.dx);
       },
-      {{"axis", "-", 0.0, 0, 0, "horizontal axis the material slides along", false, "x"},
+      {ParamSpec::choice(
+           "axis", D == 2 ? std::vector<std::string>{"x"} : std::vector<std::string>{"x", "y"}, "x",
+           "horizontal axis the material slides along"),
        {"direction", "-", 1.0, -1.0, 1.0, "+1 or -1: the sliding side"},
        {"from", "m", NAN, -1e300, 1e300, "lowest initial height used"},
        {"to", "m", NAN, -1e300, 1e300, "highest initial height used"},
@@ -164,12 +167,10 @@ void register_probes(ProbeRegistry<D>& r) {
             c.vec<D>("max", Vec<D>::Constant(std::numeric_limits<double>::infinity()));
         return std::make_unique<FieldMaximumProbe<D>>(c.string("name"), layer, field, lo, hi);
       },
-      {{"field", "-", 0.0, 0, 0, "a named scalar field of the layer (plastic_strain, ...)", false,
-        "required"},
-       {"min", "m", 0.0, -1e300, 1e300, "only the particles inside the box min..max (D numbers)",
-        false, "the whole layer"},
-       {"max", "m", 0.0, -1e300, 1e300, "the box's other corner (D numbers)", false,
-        "the whole layer"}},
+      {ParamSpec::word("field", "a named scalar field of the layer (plastic_strain, ...)"),
+       ParamSpec::vector("min", "m", "D", "only the particles inside the box min..max",
+                         "the whole layer"),
+       ParamSpec::vector("max", "m", "D", "the box's other corner", "the whole layer")},
       "largest value of a scalar field over a layer or a box of it");
   r.add(
       "darcy_flux",
@@ -180,8 +181,8 @@ void register_probes(ProbeRegistry<D>& r) {
           if (!(hi[d] > lo[d])) c.fail("max", "must be above min on every axis");
         return std::make_unique<DarcyFluxProbe<D>>(c.string("name"), layer, lo, hi);
       },
-      {{"min", "m", NAN, -1e300, 1e300, "box corner (D numbers)"},
-       {"max", "m", NAN, -1e300, 1e300, "the box's other corner (D numbers)"}},
+      {ParamSpec::vector("min", "m", "D", "box corner"),
+       ParamSpec::vector("max", "m", "D", "the box's other corner")},
       "Darcy flux q = mean of n v_vertical of a fluid layer over a box (upward positive), m/s");
   r.add(
       "geostatic_error",
@@ -200,7 +201,8 @@ void register_probes(ProbeRegistry<D>& r) {
       {{"surface", "m", NAN, -1e300, 1e300, "ground surface height H"},
        {"density", "kg/m^3", NAN, 0.0, 1e300, "bulk density"},
        {"k0", "-", NAN, 0.0, 10.0, "earth pressure coefficient at rest"},
-       {"component", "-", 0, 0, 0, "vertical or horizontal", false, "vertical"}},
+       ParamSpec::choice("component", {"vertical", "horizontal"}, "vertical",
+                         "sigma_v or sigma_h")},
       "normalised L2 error of a layer's stress against sigma_v = -rho g (H - z), sigma_h = K0 "
       "sigma_v");
 }

@@ -11,8 +11,8 @@ void register_couplings(CouplingRegistry<D>& r) {
       [](const Config& c, CouplingContext<D>& ctx) -> std::unique_ptr<Component<D>> {
         return make_seepage_coupling<D>(c, ctx);
       },
-      {{"between", "-", 0, 0, 0, "[soil layer, water layer]", false, "required"},
-       {"law", "-", 0, 0, 0, "a seepage law {model: darcy, ...}", false, "required"}},
+      {ParamSpec::words("between", "the layers it joins: [soil layer, water layer]"),
+       ParamSpec::table("law", "a seepage law {model: darcy, ...}")},
       "saturated soil and pore water as overlapping layers: porosity, pore pressure, buoyancy, "
       "implicit drag from a seepage law");
 }
