@@ -5,17 +5,31 @@
 #include <numbers>
 
 #include "apps/case/strength_reduction.hpp"
+#include "constitutive/soil/drucker_prager.hpp"
 
 using namespace geosph;
 
-TEST(StrengthReduction, DividesCohesionAndTanPhi) {
-  const auto [c, phi] = reduced_strength(10e3, 20.0, 1.4);
-  EXPECT_NEAR(c, 10e3 / 1.4, 1e-9);
+TEST(StrengthReduction, TheLawGivesItsReducedCopy) {
+  const DruckerPrager law(1e8, 0.3, 10e3, 20.0, 5.0,
+                          DruckerPrager::Matching::mohr_coulomb_plane_strain);
+  const auto reduced = law.strength_reduced(1.4);
+  ASSERT_NE(reduced, nullptr);
+  const auto s = reduced->strength();
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].first, "cohesion");
+  EXPECT_NEAR(s[0].second, 10e3 / 1.4, 1e-9);
   const double rad = std::numbers::pi / 180.0;
-  EXPECT_NEAR(std::tan(phi * rad), std::tan(20.0 * rad) / 1.4, 1e-12);
-  const auto [c1, phi1] = reduced_strength(10e3, 20.0, 1.0);
-  EXPECT_DOUBLE_EQ(c1, 10e3);
-  EXPECT_NEAR(phi1, 20.0, 1e-12);
+  EXPECT_EQ(s[1].first, "friction_angle");
+  EXPECT_NEAR(std::tan(s[1].second * rad), std::tan(20.0 * rad) / 1.4, 1e-12);
+  // The same stiffness; at SRF 1 the same law.
+  EXPECT_EQ(reduced->shear_modulus(), law.shear_modulus());
+  const auto same = law.strength_reduced(1.0);
+  const auto* dp = dynamic_cast<const DruckerPrager*>(same.get());
+  ASSERT_NE(dp, nullptr);
+  EXPECT_NEAR(dp->k_c(), law.k_c(), 1e-9 * law.k_c());
+  EXPECT_NEAR(dp->alpha_phi(), law.alpha_phi(), 1e-15);
+  // A purely elastic law has no strength to reduce.
+  EXPECT_EQ(LinearElastic(1e8, 0.3).strength_reduced(1.2), nullptr);
 }
 
 TEST(StrengthReduction, GrowthOverTheWindowDecides) {
@@ -54,8 +68,6 @@ TEST(StrengthReduction, KeysAreChecked) {
       base + "strength_reduction: {factors: {from: 1.0, to: 1.5}, probe: crest}\n", "sr.yaml"));
   ASSERT_EQ(ok.factors.size(), 11u);
   EXPECT_NEAR(ok.factors.back(), 1.5, 1e-12);
-  EXPECT_EQ(ok.cohesion, 1e4);
-  EXPECT_EQ(ok.friction_angle, 20.0);
   std::string e = error("strength_reduction: {factors: {from: 1.0, to: 1.5}, probe: top}\n");
   EXPECT_NE(e.find("sr.yaml:9:"), std::string::npos) << e;
   EXPECT_NE(e.find("displacement probe"), std::string::npos) << e;

@@ -7,6 +7,7 @@
 
 #include "apps/case/case_builder.hpp"
 #include "apps/case/plugins.hpp"
+#include "apps/case/run_built.hpp"
 #include "apps/case/strength_reduction.hpp"
 #include "core/io/atomic_file.hpp"
 
@@ -31,48 +32,7 @@ CaseOutcome run_dim(const Config& root, const CaseRequest& rq) {
   if (root.has("strength_reduction")) read_strength_reduction(root);  // the driver's keys, checked
   const Registries<D> registries = case_registries<D>(root, builtin_registries<D>());
   auto cs = build_case<D>(root, registries);
-  CaseOutcome out;
-  out.name = cs->name;
-  out.out_dir =
-      rq.out_dir.empty() ? (std::filesystem::path("out") / cs->name).string() : rq.out_dir;
-  cs->options.out_dir = out.out_dir;
-  cs->options.quiet = rq.quiet;
-  cs->options.restart_file = rq.restart;
-  std::filesystem::create_directories(out.out_dir);
-  write_text_atomically(
-      (std::filesystem::path(out.out_dir) / (cs->name + ".resolved.yaml")).string(),
-      cs->options.resolved_text);
-  Runner<D> runner(cs->sim, cs->probes, cs->options);
-  out.report = runner.run();
-  const auto& rep = out.report;
-  JsonObject results;
-  for (std::size_t k = 0; k < rep.series.names.size(); ++k) {
-    const double v = rep.series.values[k].empty() ? NAN : rep.series.values[k].back();
-    out.results[rep.series.names[k]] = v;
-  }
-  for (const auto& r : cs->results) out.results[r->name()] = r->evaluate(rep.series);
-  for (const auto& c : cs->counters) out.results[c.name] = c.value();
-  for (const auto& [k, v] : out.results) results.set(k, v);
-  auto& s = out.summary;
-  s.set("case", cs->name);
-  s.set("dimension", static_cast<double>(D));
-  s.set("particles", static_cast<double>(rep.particles));
-  s.set("steps", static_cast<double>(rep.steps));
-  s.set("end_time", cs->sim.world.t);
-  s.set("wall_seconds", rep.wall_seconds);
-  s.set("particle_steps_per_second",
-        rep.wall_seconds > 0
-            ? static_cast<double>(rep.particles) * rep.steps_this_run / rep.wall_seconds
-            : 0.0);
-  s.set("steps_this_run", static_cast<double>(rep.steps_this_run));
-  s.set("last_checkpoint", rep.last_checkpoint);
-  if (!rq.restart.empty()) s.set("restarted_from", rq.restart);
-  s.set("threads", static_cast<double>(omp_get_max_threads()));
-  s.set("frames", static_cast<double>(rep.frames));
-  s.set("results", results);
-  write_text_atomically((std::filesystem::path(out.out_dir) / "summary.json").string(),
-                        s.str() + "\n");
-  return out;
+  return run_built_case<D>(*cs, rq);
 }
 
 }  // namespace
@@ -91,14 +51,14 @@ std::string stages_of(const Config& root) {
 
 std::string check_case(const std::string& file, const std::vector<std::string>& overrides) {
   const Config root = Config::load_file(file, overrides);
-  if (root.has("strength_reduction")) read_strength_reduction(root);
+  if (root.has("strength_reduction")) check_strength_reduction(root);
   return case_dimension(root) == 2 ? stages_of<2>(root) : stages_of<3>(root);
 }
 
 CaseOutcome run_case(const CaseRequest& rq) {
   if (rq.threads > 0) omp_set_num_threads(rq.threads);
   const Config root = Config::load_file(rq.file, rq.overrides);
-  if (root.has("strength_reduction") && !rq.single_run) {
+  if (root.has("strength_reduction")) {
     if (!rq.restart.empty())
       throw ConfigError(
           rq.file +

@@ -15,9 +15,8 @@ struct CaseRequest {
   std::vector<std::string> overrides;  // --set KEY=VALUE
   std::string out_dir;                 // empty: out/<case name>
   bool quiet = false;
-  std::string restart;      // checkpoint to continue from
-  int threads = 0;          // 0: leave OpenMP's default
-  bool single_run = false;  // one run even when the case asks for strength reduction
+  std::string restart;  // checkpoint to continue from
+  int threads = 0;      // 0: leave OpenMP's default
 };
 
 struct CaseOutcome {

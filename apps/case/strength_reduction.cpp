@@ -9,7 +9,11 @@
 #include <optional>
 #include <sstream>
 
+#include "apps/case/case_builder.hpp"
+#include "apps/case/plugins.hpp"
+#include "apps/case/run_built.hpp"
 #include "core/io/atomic_file.hpp"
+#include "phases/soil/soil_phase.hpp"
 
 namespace geosph {
 
@@ -54,17 +58,7 @@ StrengthReductionSpec read_strength_reduction(const Config& root) {
   if (!wanted.empty() && std::find(soils.begin(), soils.end(), wanted) == soils.end())
     sr.fail("layer", "no soil layer named '" + wanted + "'");
   s.layer = wanted.empty() ? soils.front() : wanted;
-  const Config law = soil_cfg->child("law");
-  if (!law.has("friction_angle"))
-    law.fail("friction_angle", "strength reduction needs a law with cohesion and friction_angle");
-  s.cohesion = law.number("cohesion", 0.0, Range::non_negative());
-  s.friction_angle = law.number("friction_angle", Range::half_open(0.0, 90.0));
   return s;
-}
-
-std::pair<double, double> reduced_strength(double cohesion, double friction_deg, double factor) {
-  const double rad = std::numbers::pi / 180.0;
-  return {cohesion / factor, std::atan(std::tan(friction_deg * rad) / factor) / rad};
 }
 
 double displacement_growth(const std::vector<double>& t, const std::vector<double>& u,
@@ -83,8 +77,29 @@ bool displacement_unbounded(const std::vector<double>& t, const std::vector<doub
          u.back() > spec.displacement_limit;
 }
 
-CaseOutcome run_strength_reduction(const CaseRequest& rq, const Config& root) {
-  const StrengthReductionSpec spec = read_strength_reduction(root);
+namespace {
+
+// The soil phase the sweep reduces, with a law that can be reduced (else a case error at the
+// law's key).
+template <int D>
+SoilPhase<D>& reducible_soil(Case<D>& cs, const Config& root, const std::string& layer) {
+  const std::size_t l = cs.sim.world.layer_index(layer);
+  SoilPhase<D>* soil = nullptr;
+  for (auto& c : cs.sim.components)
+    if (auto* s = dynamic_cast<SoilPhase<D>*>(c.get()); s && s->layer() == l) soil = s;
+  if (!soil) throw std::logic_error("no soil phase for layer '" + layer + "'");
+  if (!soil->law().strength_reduced(1.0))
+    for (const auto& p : root.list("phases"))
+      if ((p.has("name") ? p.string("name") : std::string("soil")) == layer)
+        p.child("law").fail("model", "law '" + p.child("law").string("model") +
+                                         "' has no strength to reduce (strength reduction needs "
+                                         "a law that gives a strength-reduced copy)");
+  return *soil;
+}
+
+template <int D>
+CaseOutcome sweep(const CaseRequest& rq, const Config& root, const StrengthReductionSpec& spec) {
+  const Registries<D> registries = case_registries<D>(root, builtin_registries<D>());
   const std::string name = root.string("name");
   CaseOutcome out;
   out.name = name;
@@ -94,20 +109,29 @@ CaseOutcome run_strength_reduction(const CaseRequest& rq, const Config& root) {
   double fos = NAN, wall = 0.0, steps = 0.0, particles = 0.0;
   JsonObject at_failure;  // the results of the run at the factor of safety
   std::ostringstream csv;
-  csv << "srf,cohesion,friction_angle,displacement,growth,failed\n";
+  bool header = false;
   for (const double factor : spec.factors) {
-    const auto [c, phi] = reduced_strength(spec.cohesion, spec.friction_angle, factor);
-    std::ostringstream tag, set_c, set_phi;
+    auto cs = build_case<D>(root, registries);
+    SoilPhase<D>& soil = reducible_soil<D>(*cs, root, spec.layer);
+    auto reduced = soil.law().strength_reduced(factor);
+    const auto strength = reduced->strength();
+    soil.set_law(std::move(reduced));
+    std::ostringstream tag, note;
     tag << std::fixed << std::setprecision(2) << factor;
-    set_c << std::setprecision(17) << "phases." << spec.layer << ".law.cohesion=" << c;
-    set_phi << std::setprecision(17) << "phases." << spec.layer << ".law.friction_angle=" << phi;
+    note << std::setprecision(17) << "# strength reduction: SRF " << factor << ", layer "
+         << spec.layer;
+    for (const auto& [k, v] : strength) note << ", " << k << " " << v;
+    cs->options.resolved_text += note.str() + "\n";
+    if (!header) {
+      csv << "srf";
+      for (const auto& [k, v] : strength) csv << "," << k;
+      csv << ",displacement,growth,failed\n";
+      header = true;
+    }
     CaseRequest one = rq;
-    one.single_run = true;
     one.quiet = true;
-    one.overrides.push_back(set_c.str());
-    one.overrides.push_back(set_phi.str());
     one.out_dir = (std::filesystem::path(out.out_dir) / ("srf_" + tag.str())).string();
-    const CaseOutcome r = run_case(one);
+    const CaseOutcome r = run_built_case<D>(*cs, one);
     const auto& series = r.report.series;
     const auto& u = series.of(spec.probe);
     const auto& t = series.t;
@@ -120,16 +144,22 @@ CaseOutcome run_strength_reduction(const CaseRequest& rq, const Config& root) {
     wall += r.report.wall_seconds;
     steps += static_cast<double>(r.report.steps_this_run);
     particles = static_cast<double>(r.report.particles);
-    csv << tag.str() << "," << std::setprecision(10) << c << "," << phi << "," << u.back() << ","
-        << g << "," << (fails ? 1 : 0) << "\n";
+    csv << tag.str() << std::setprecision(10);
+    for (const auto& [k, v] : strength) csv << "," << v;
+    csv << "," << u.back() << "," << g << "," << (fails ? 1 : 0) << "\n";
     write_text_atomically((std::filesystem::path(out.out_dir) / "strength_reduction.csv").string(),
                           csv.str());
-    if (!rq.quiet)
-      std::printf(
-          "SRF %s: c = %.6g Pa, phi = %.4g deg, %s = %.4g m (grew %.3g m over the last %.0f %%): "
-          "%s\n",
-          tag.str().c_str(), c, phi, spec.probe.c_str(), u.back(), g, 100.0 * spec.window,
-          fails ? "fails" : "stable");
+    if (!rq.quiet) {
+      std::string values;
+      for (const auto& [k, v] : strength) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%s = %.6g, ", k.c_str(), v);
+        values += buf;
+      }
+      std::printf("SRF %s: %s%s = %.4g m (grew %.3g m over the last %.0f %%): %s\n",
+                  tag.str().c_str(), values.c_str(), spec.probe.c_str(), u.back(), g,
+                  100.0 * spec.window, fails ? "fails" : "stable");
+    }
     if (fails) {
       fos = factor;
       for (const auto& [k, v] : r.results) {
@@ -139,6 +169,7 @@ CaseOutcome run_strength_reduction(const CaseRequest& rq, const Config& root) {
       break;
     }
   }
+
   JsonObject results;
   results.set("factor_of_safety", fos);
   results.set_list("srf", srf);
@@ -162,6 +193,27 @@ CaseOutcome run_strength_reduction(const CaseRequest& rq, const Config& root) {
   write_text_atomically((std::filesystem::path(out.out_dir) / "summary.json").string(),
                         s.str() + "\n");
   return out;
+}
+
+template <int D>
+void check_dim(const Config& root, const StrengthReductionSpec& spec) {
+  auto cs = build_case<D>(root, case_registries<D>(root, builtin_registries<D>()));
+  reducible_soil<D>(*cs, root, spec.layer);
+}
+
+}  // namespace
+
+void check_strength_reduction(const Config& root) {
+  const StrengthReductionSpec spec = read_strength_reduction(root);
+  if (case_dimension(root) == 2)
+    check_dim<2>(root, spec);
+  else
+    check_dim<3>(root, spec);
+}
+
+CaseOutcome run_strength_reduction(const CaseRequest& rq, const Config& root) {
+  const StrengthReductionSpec spec = read_strength_reduction(root);
+  return case_dimension(root) == 2 ? sweep<2>(rq, root, spec) : sweep<3>(rq, root, spec);
 }
 
 }  // namespace geosph

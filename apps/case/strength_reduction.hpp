@@ -1,5 +1,6 @@
-// Slope stability by strength reduction: the case runs once per factor SRF with c / SRF and
-// tan(phi) / SRF; the factor of safety is the first SRF whose displacement keeps growing.
+// Slope stability by strength reduction: the case runs once per factor SRF with the soil law's
+// strength-reduced copy (c / SRF and tan(phi) / SRF for Drucker-Prager); the factor of safety is
+// the first SRF whose displacement keeps growing.
 #pragma once
 
 #include <string>
@@ -16,16 +17,14 @@ struct StrengthReductionSpec {
   double growth_limit = 0.01;   // m: failed when the probe grows more than this over the window
   double window = 0.25;         // the last fraction of the run the growth is measured over
   double displacement_limit = 1e300;  // m: failed beyond this displacement in any case
-  double cohesion = 0.0;              // the law's c and phi at SRF = 1
-  double friction_angle = 0.0;        // deg
   std::string layer;                  // the soil phase whose law is reduced
 };
 
-// Reads and checks the case's strength_reduction section (and the law's c and phi).
+// Reads and checks the case's strength_reduction section.
 StrengthReductionSpec read_strength_reduction(const Config& root);
 
-// The strength (c, phi) at a reduction factor: c / SRF and atan(tan(phi) / SRF).
-std::pair<double, double> reduced_strength(double cohesion, double friction_deg, double factor);
+// The section and, on the built case, that its soil law can be strength-reduced.
+void check_strength_reduction(const Config& root);
 
 // Growth of a displacement series over the last `window` of the run (from the first sample at or
 // after the window's start).

@@ -4,7 +4,9 @@
 // (exact only for psi = phi). After each update: tension cracking, then stress scaling.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "constitutive/soil/linear_elastic.hpp"
@@ -17,7 +19,14 @@ class DruckerPrager final : public SoilModel {
 
   DruckerPrager(double young, double poisson, double cohesion, double friction_deg,
                 double dilatancy_deg, Matching matching)
-      : k_(young / (3.0 * (1.0 - 2.0 * poisson))), g_(young / (2.0 * (1.0 + poisson))) {
+      : k_(young / (3.0 * (1.0 - 2.0 * poisson))),
+        g_(young / (2.0 * (1.0 + poisson))),
+        young_(young),
+        poisson_(poisson),
+        cohesion_(cohesion),
+        friction_deg_(friction_deg),
+        dilatancy_deg_(dilatancy_deg),
+        matching_(matching) {
     const double phi = friction_deg * std::numbers::pi / 180.0,
                  psi = dilatancy_deg * std::numbers::pi / 180.0;
     const double tpsi = std::tan(psi), tphi = std::tan(phi);
@@ -43,6 +52,17 @@ class DruckerPrager final : public SoilModel {
   }
 
   std::vector<std::string> state_variables() const override { return {"plastic_strain"}; }
+
+  std::vector<std::pair<std::string, double>> strength() const override {
+    return {{"cohesion", cohesion_}, {"friction_angle", friction_deg_}};
+  }
+  // c / F and atan(tan(phi) / F); the dilatancy angle stays, at most the reduced phi.
+  std::unique_ptr<SoilModel> strength_reduced(double factor) const override {
+    const double rad = std::numbers::pi / 180.0;
+    const double phi = std::atan(std::tan(friction_deg_ * rad) / factor) / rad;
+    return std::make_unique<DruckerPrager>(young_, poisson_, cohesion_ / factor, phi,
+                                           std::min(dilatancy_deg_, phi), matching_);
+  }
   double bulk_modulus() const override { return k_; }
   double shear_modulus() const override { return g_; }
   double alpha_phi() const { return alpha_phi_; }
@@ -100,6 +120,8 @@ class DruckerPrager final : public SoilModel {
 
  private:
   double k_, g_;
+  double young_, poisson_, cohesion_, friction_deg_, dilatancy_deg_;  // as given
+  Matching matching_;
   double alpha_phi_ = 0.0, alpha_psi_ = 0.0, k_c_ = 0.0;
 };
 

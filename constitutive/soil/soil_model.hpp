@@ -8,6 +8,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/config.hpp"
@@ -40,6 +41,11 @@ class SoilModel {
   // Returns stresses that an explicit step left outside the admissible set (yield surface). It
   // reads the stress and the state only: the strain rate and spin spans may be empty.
   virtual void correct(const SoilPoints&) const {}
+  // Strength reduction: the strength parameters by name (as the case names them), and a copy of
+  // the law with its strength divided by a factor (c / F and tan(phi) / F; s_u / F); null where
+  // the law has no strength to reduce.
+  virtual std::vector<std::pair<std::string, double>> strength() const { return {}; }
+  virtual std::unique_ptr<SoilModel> strength_reduced(double /*factor*/) const { return nullptr; }
   // One forward-Euler step over dt, then the correction (unit tests and small drivers).
   void update(const SoilPoints& points, double dt) const {
     const std::size_t n = points.size(), k_count = points.state.size();

@@ -70,6 +70,12 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     walls_.push_back({layer, free_slip});
   }
   const SoilModel& law() const { return *law_; }
+  // Another law of the same state variables, before the run starts (strength reduction).
+  void set_law(std::unique_ptr<SoilModel> law) {
+    if (law->state_variables() != state_names_)
+      throw std::invalid_argument("a replacement soil law must keep the state variables");
+    law_ = std::move(law);
+  }
   SolidLayer* solid() override { return this; }
   double wall_density() const override { return setup_.density; }
   double grain_density() const { return setup_.grain_density; }

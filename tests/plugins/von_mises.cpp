@@ -23,6 +23,14 @@ class VonMises final : public geosph::SoilModel {
             {"undrained_shear_strength", "Pa", NAN, 0.0, 1e12, "s_u", true}};
   }
   std::vector<std::string> state_variables() const override { return {"plastic_shear_strain"}; }
+  std::vector<std::pair<std::string, double>> strength() const override {
+    return {{"undrained_shear_strength", s_u_}};
+  }
+  std::unique_ptr<geosph::SoilModel> strength_reduced(double factor) const override {
+    const double young = 9.0 * k_ * g_ / (3.0 * k_ + g_),
+                 poisson = (3.0 * k_ - 2.0 * g_) / (6.0 * k_ + 2.0 * g_);
+    return std::make_unique<VonMises>(young, poisson, s_u_ / factor);
+  }
   double bulk_modulus() const override { return k_; }
   double shear_modulus() const override { return g_; }
 
