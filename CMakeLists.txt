@@ -42,11 +42,11 @@ endif()
 # core: dimension-generic foundations; knows no phase.
 add_library(geosph_core
   core/config.cpp
-  core/results.cpp
-  core/probes/register.cpp
-  core/io/vtk_writer.cpp
-  core/io/hdf5_writer.cpp
-  core/io/checkpoint.cpp)
+  core/run/results.cpp
+  core/run/probes/register.cpp
+  core/run/io/vtk_writer.cpp
+  core/run/io/hdf5_writer.cpp
+  core/run/io/checkpoint.cpp)
 target_include_directories(geosph_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(geosph_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(geosph_core PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} geosph_warnings

@@ -8,7 +8,7 @@
 #include <set>
 
 #include "apps/case/case_builder.hpp"
-#include "core/io/checkpoint.hpp"
+#include "core/run/io/checkpoint.hpp"
 
 using namespace geosph;
 namespace fs = std::filesystem;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/probes/probes.hpp"
+#include "core/run/probes/probes.hpp"
 
 using namespace geosph;
 

@@ -9,7 +9,7 @@
 
 #include "apps/case/case_builder.hpp"
 #include "apps/case/run_case.hpp"
-#include "core/io/checkpoint.hpp"
+#include "core/run/io/checkpoint.hpp"
 
 using namespace geosph;
 namespace fs = std::filesystem;

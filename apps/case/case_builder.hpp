@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "apps/case/registries.hpp"
-#include "core/runner.hpp"
+#include "core/run/runner.hpp"
 
 namespace geosph {
 

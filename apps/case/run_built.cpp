@@ -4,7 +4,7 @@
 
 #include <filesystem>
 
-#include "core/io/atomic_file.hpp"
+#include "core/run/io/atomic_file.hpp"
 
 namespace geosph {
 

@@ -9,7 +9,7 @@
 #include "apps/case/plugins.hpp"
 #include "apps/case/run_built.hpp"
 #include "apps/case/strength_reduction.hpp"
-#include "core/io/atomic_file.hpp"
+#include "core/run/io/atomic_file.hpp"
 
 namespace geosph {
 

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/io/json.hpp"
-#include "core/runner.hpp"
+#include "core/run/io/json.hpp"
+#include "core/run/runner.hpp"
 
 namespace geosph {
 

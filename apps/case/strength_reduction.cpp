@@ -12,7 +12,7 @@
 #include "apps/case/case_builder.hpp"
 #include "apps/case/plugins.hpp"
 #include "apps/case/run_built.hpp"
-#include "core/io/atomic_file.hpp"
+#include "core/run/io/atomic_file.hpp"
 #include "phases/soil/soil_phase.hpp"
 
 namespace geosph {

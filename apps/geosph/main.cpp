@@ -9,7 +9,7 @@
 
 #include "apps/case/run_case.hpp"
 #include "core/config.hpp"
-#include "core/runner.hpp"
+#include "core/run/runner.hpp"
 #include "core/simulation.hpp"
 
 namespace {

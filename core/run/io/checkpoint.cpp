@@ -1,12 +1,12 @@
-#include "core/io/checkpoint.hpp"
+#include "core/run/io/checkpoint.hpp"
 
 #include <hdf5.h>
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "core/io/atomic_file.hpp"
-#include "core/io/hdf5_helpers.hpp"
+#include "core/run/io/atomic_file.hpp"
+#include "core/run/io/hdf5_helpers.hpp"
 
 namespace geosph {
 

@@ -8,7 +8,7 @@
 #include <numbers>
 #include <vector>
 
-#include "core/probes/probe.hpp"
+#include "core/run/probes/probe.hpp"
 
 namespace geosph {
 

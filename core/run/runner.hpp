@@ -18,12 +18,12 @@
 #include <string>
 #include <vector>
 
-#include "core/io/atomic_file.hpp"
-#include "core/io/checkpoint.hpp"
-#include "core/io/hdf5_writer.hpp"
-#include "core/io/vtk_writer.hpp"
-#include "core/probes/probe.hpp"
-#include "core/results.hpp"
+#include "core/run/io/atomic_file.hpp"
+#include "core/run/io/checkpoint.hpp"
+#include "core/run/io/hdf5_writer.hpp"
+#include "core/run/io/vtk_writer.hpp"
+#include "core/run/probes/probe.hpp"
+#include "core/run/results.hpp"
 #include "core/simulation.hpp"
 
 namespace geosph {

@@ -1,4 +1,4 @@
-#include "core/io/vtk_writer.hpp"
+#include "core/run/io/vtk_writer.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/io/atomic_file.hpp"
+#include "core/run/io/atomic_file.hpp"
 
 namespace geosph {
 

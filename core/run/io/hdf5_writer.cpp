@@ -1,4 +1,4 @@
-#include "core/io/hdf5_writer.hpp"
+#include "core/run/io/hdf5_writer.hpp"
 
 #include <hdf5.h>
 
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "core/io/hdf5_helpers.hpp"
+#include "core/run/io/hdf5_helpers.hpp"
 
 namespace geosph {
 

@@ -1,4 +1,4 @@
-#include "core/probes/probes.hpp"
+#include "core/run/probes/probes.hpp"
 
 namespace geosph {
 

@@ -1,4 +1,4 @@
-#include "core/results.hpp"
+#include "core/run/results.hpp"
 
 namespace geosph {
 
