@@ -115,7 +115,8 @@ phases:
   cs->sim.initialize();
   auto& L = w.layers[0];
   const std::vector<Vec<2>> free_form = L.a;
-  water->make_porous(L);  // porosity 1 everywhere: pore water that is free water
+  L.add_scalar(kPorosity, 1.0);  // porosity 1 everywhere: pore water that is free water
+  water->make_porous();
   for (auto& a : L.a) a.setZero();
   water->pressure(w);
   water->rates(w);

@@ -251,7 +251,7 @@ class SeepageCoupling final : public Component<D> {
       const Drag& d = drag[i];
       if (d.coefficient == 0.0) continue;
       const double beta = d.coefficient / L.rho[i];
-      const Vec<D> base = v_base[i];
+      const Vec<D>& base = v_base[i];
       const Vec<D> v_new = (base + s * L.a[i] + s * beta * d.partner) / (1.0 + s * beta);
       L.a[i] = (v_new - base) / s;
     }

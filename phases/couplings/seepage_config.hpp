@@ -1,5 +1,6 @@
-// Reads a seepage coupling of a case: the soil and the water it joins, the drag law from the
-// registry. The water becomes pore water; the soil's initial stress takes its buoyancy.
+// Reads a seepage coupling of a case: the porous solid and the fluid it joins (soil and water
+// today), the seepage law from the registry. The fluid takes its pore form; the soil's initial
+// stress takes its buoyancy.
 #pragma once
 
 #include <memory>
@@ -7,27 +8,29 @@
 #include <vector>
 
 #include "core/config.hpp"
+#include "core/fluid_layer.hpp"
+#include "core/phase.hpp"
+#include "core/solid_layer.hpp"
 #include "phases/couplings/coupling_model.hpp"
 #include "phases/couplings/seepage.hpp"
 #include "phases/couplings/seepage_law.hpp"
-#include "phases/soil/soil_phase.hpp"
-#include "phases/water/water_phase.hpp"
 
 namespace geosph {
 
 template <int D>
 std::unique_ptr<SeepageCoupling<D>> make_seepage_coupling(const Config& c,
                                                           CouplingContext<D>& ctx) {
-  SoilPhase<D>* soil = nullptr;
-  WaterPhase<D>* water = nullptr;
+  // Any porous solid and any fluid: the phases are known by what they are, not by model.
+  SolidLayer* soil = nullptr;
+  FluidLayer* water = nullptr;
   for (Phase<D>* p : ctx.between) {
-    if (auto* s = dynamic_cast<SoilPhase<D>*>(p); s && !soil)
-      soil = s;
-    else if (auto* w = dynamic_cast<WaterPhase<D>*>(p); w && !water)
-      water = w;
+    if (p->solid() && !soil)
+      soil = p->solid();
+    else if (p->fluid() && !water)
+      water = p->fluid();
   }
   if (ctx.between.size() != 2 || !soil || !water)
-    c.fail("between", "a seepage coupling is between one soil and one water layer");
+    c.fail("between", "a seepage coupling is between one soil (solid) and one fluid layer");
   auto& world = ctx.world;
   const std::string soil_name = world.layers[soil->layer()].name();
   const std::string water_name = world.layers[water->layer()].name();
@@ -45,12 +48,13 @@ std::unique_ptr<SeepageCoupling<D>> make_seepage_coupling(const Config& c,
   }
   SeepageParameters p;
   p.grain_density = soil->grain_density();
-  p.water_density = water->eos().reference_density();
+  p.water_density = water->reference_density();
   // Walls that hold both layers continue the soil's porosity into themselves.
   std::vector<std::size_t> soil_walls;
   for (const auto& held : ctx.walls)
     if (held.count(soil_name) && held.count(water_name)) soil_walls.push_back(held.at(soil_name));
-  water->make_porous(world.layers[water->layer()]);
+  world.layers[water->layer()].add_scalar(kPorosity, 1.0);
+  water->make_porous();
   soil->set_pore_fluid_density(p.water_density);
   auto coupling = std::make_unique<SeepageCoupling<D>>(soil->layer(), water->layer(), soil_walls,
                                                        water->dummy_walls(), p, std::move(law));

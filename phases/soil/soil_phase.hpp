@@ -78,8 +78,8 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   }
   SolidLayer* solid() override { return this; }
   double wall_density() const override { return setup_.density; }
-  double grain_density() const { return setup_.grain_density; }
-  void set_pore_fluid_density(double rho) { setup_.pore_fluid_density = rho; }
+  double grain_density() const override { return setup_.grain_density; }
+  void set_pore_fluid_density(double rho) override { setup_.pore_fluid_density = rho; }
 
   // At the block's velocity and the dry bulk (or partial) density; geostatic when asked:
   // sigma_v = -rho g (H - z), sigma_h = K0 sigma_v (plane strain: zz too), the effective stress

@@ -45,7 +45,8 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
   std::size_t layer() const override { return layer_; }
   double density_for_pressure(double p) const override { return eos_->density(p); }
   void add_dummy_wall(std::size_t layer) override { dummy_walls_.push_back(layer); }
-  const std::vector<std::size_t>& dummy_walls() const { return dummy_walls_; }
+  const std::vector<std::size_t>& dummy_walls() const override { return dummy_walls_; }
+  double reference_density() const override { return eos_->reference_density(); }
   void add_repulsive_wall(const RepulsiveWall& w) override { repulsive_.push_back(w); }
   FluidLayer* fluid() override { return this; }
   double wall_density() const override { return eos_->reference_density(); }
@@ -69,10 +70,7 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
   void declare_fields(ParticleSet<D>& L) const { L.add_vector(kXsphVelocity); }
 
   // Pore water: the layer carries the porosity (1 in free water), set by a coupling each step.
-  void make_porous(ParticleSet<D>& L) {
-    porous_ = true;
-    L.add_scalar(kPorosity, 1.0);
-  }
+  void make_porous() override { porous_ = true; }
 
   std::vector<Stage<D>> stages(const World<D>& w) override {
     const std::string me = w.layers[layer_].name();

@@ -1,4 +1,4 @@
-# expect: key 'couplings.0.between': a seepage coupling is between one soil and one water layer
+# expect: key 'couplings.0.between': a seepage coupling is between one soil (solid) and one fluid layer
 name: bad
 particles: {dx: 0.05}
 time: {end: 0.1}
