@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/run/probes/probes.hpp"
+#include "core/run/probes/runout.hpp"
 
 using namespace geosph;
 
@@ -62,4 +63,25 @@ TEST(Probes, FieldMaximumOverABox) {
   // Top left corner: no slid material there.
   FieldMaximumProbe<2> corner("ep", 0, "plastic_strain", Vec<2>(0.0, 0.4), Vec<2>(0.2, 0.5));
   EXPECT_EQ(corner.sample(w), 0.0);
+}
+
+// A deposit of 10 columns x 5 rows (dx = 0.01, from x = 0) with a one-particle film of 6 more
+// particles sliding ahead of it, 0.05 m beyond: three run-outs, three answers.
+TEST(Probes, RunOutOfTheDepositNotOfTheFilm) {
+  World<2> w;
+  w.dx = 0.01;
+  auto& L = w.layers[w.add_layer("soil", true)];
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 10; ++i)
+      L.push_back(Vec<2>(0.005 + 0.01 * i, 0.005 + 0.01 * j), Vec<2>::Zero(), 1.0, 1.0);
+  for (int i = 0; i < 6; ++i)
+    L.push_back(Vec<2>(0.155 + 0.01 * i, 0.005), Vec<2>::Zero(), 1.0, 1.0);
+  EXPECT_NEAR(FrontProbe<2>("f", 0, 0, 0.0, w.dx).sample(w), 0.21, 1e-12);  // the film's tip
+  EXPECT_NEAR(DepositFrontProbe<2>("d", 0, 0, 0.0, 3, w.dx).sample(w), 0.10, 1e-12);
+  // 90 % of 56 particles: the 51st from the back, the first of the film.
+  EXPECT_NEAR(MassFrontProbe<2>("m", 0, 0, 0.0, 0.90, w.dx).sample(w), 0.16, 1e-12);
+  // 86 %: the 49th, in the deposit's last column (particles 46-50 lie at x = 0.095).
+  EXPECT_NEAR(MassFrontProbe<2>("m", 0, 0, 0.0, 0.86, w.dx).sample(w), 0.10, 1e-12);
+  // One particle thick counts as deposit when asked: then the film is in, but not past its gap.
+  EXPECT_NEAR(DepositFrontProbe<2>("d", 0, 0, 0.0, 1, w.dx).sample(w), 0.10, 1e-12);
 }

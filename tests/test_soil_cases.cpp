@@ -47,6 +47,13 @@ TEST(ColumnCollapse, PlateauStaysAndRunOutFallsWithFriction) {
     EXPECT_NEAR(r->report.series.at("runout", 0.8), r->results.at("runout"), 0.5 * dx);
   }
   EXPECT_LT(strong.results.at("relative_runout"), weak.results.at("relative_runout") - 0.1);
+  // The deposit's run-out by both measures: at rest too, and shorter for the stronger soil.
+  for (const auto* r : {&weak, &strong})
+    EXPECT_NEAR(r->report.series.at("runout_mass", 0.8), r->results.at("runout_mass"), 0.1 * dx);
+  EXPECT_LT(strong.results.at("relative_runout_mass"),
+            weak.results.at("relative_runout_mass") - 0.1);
+  EXPECT_LT(strong.results.at("relative_runout_deposit"),
+            weak.results.at("relative_runout_deposit"));
   // The first failure line forms steeper than the friction angle, near 45 + phi / 2.
   const double early = weak.report.series.at("failure_angle", 0.1);
   EXPECT_GT(early, 19.8);
@@ -56,12 +63,15 @@ TEST(ColumnCollapse, PlateauStaysAndRunOutFallsWithFriction) {
 // The published observations as gates (REFERENCES.md section 3): run-out D = (L - L0) / L0 in the
 // quasi-2D band 1.2 a .. 1.8 a (Lube et al. 2005, Lajeunesse et al. 2005) and the failure line of
 // the final deposit within 5 deg of 45 + phi / 2 = 54.9 deg. Measured (docs/VALIDATION.md): the
-// wedge erodes the undisturbed zone and runs out too far (D = 1.4-1.6); kept with its tolerances.
+// wedge erodes the undisturbed zone and runs out too far; kept with its tolerances. The run-out
+// is the deposit's, by both measures (the furthest particle is a film's, not the deposit's).
 TEST(ColumnCollapse, DISABLED_RunOutInScalingBandAndFailureLineAtMohrCoulombAngle) {
   const auto r =
       run("column_collapse/column_collapse.yaml", {"particles.dx=0.005"}, "collapse_gate");
-  EXPECT_GE(r.results.at("relative_runout"), 1.2 * 0.5);
-  EXPECT_LE(r.results.at("relative_runout"), 1.8 * 0.5);
+  for (const char* d : {"relative_runout_mass", "relative_runout_deposit"}) {
+    EXPECT_GE(r.results.at(d), 1.2 * 0.5) << d;
+    EXPECT_LE(r.results.at(d), 1.8 * 0.5) << d;
+  }
   EXPECT_NEAR(r.results.at("failure_angle"), 45.0 + 19.8 / 2.0, 5.0);
 }
 

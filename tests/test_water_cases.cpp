@@ -68,6 +68,16 @@ TEST(HydrostaticTank, ThreeDimensionalTankToo) {
   EXPECT_EQ(max_between(s, "escaped", 0.0, 2.0), 0.0);
 }
 
+// The 3D code path in a few steps, for the sanitizer pass (which leaves the 2 s tank above to
+// the release pass): the water stays in the tank, its volume kept.
+TEST(HydrostaticTank, ThreeDimensionalFewSteps) {
+  const auto out =
+      run("hydrostatic_3d/hydrostatic_3d.yaml", {"particles.dx=0.05", "time.end=0.05"});
+  EXPECT_EQ(out.results.at("escaped"), 0.0);
+  EXPECT_LT(std::fabs(out.results.at("volume_error")), 0.005);
+  EXPECT_GT(out.report.steps, 10u);
+}
+
 // REFERENCES 2: Ritter's inviscid front Z = 1 + 2T bounds the front from above; mass is kept.
 // Each time scheme meets it.
 class DamBreak : public ::testing::TestWithParam<const char*> {};

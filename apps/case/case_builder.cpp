@@ -523,6 +523,10 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     check_name<D>(pc, "name", name);
     if (!probe_names.insert(name).second) pc.fail("name", "two probes named '" + name + "'");
     const std::string model = pc.string("model");
+    if (model == "front" && !reg.probes.contains(model))
+      pc.fail("model",
+              "the probe 'front' is now 'furthest_particle' (the single furthest particle, a "
+              "water front); a deposit's run-out is 'mass_front' or 'deposit_front'");
     if (!reg.probes.contains(model)) pc.fail("model", reg.probes.unknown_message(model));
     cs->probes.push_back(reg.probes.create(model, pc, world));
     pc.done();

@@ -35,4 +35,4 @@ walls:
     layers: 3
     box: {min: [0, 0], max: [4, 3]}
 probes:
-  - {name: front, model: front, layer: water, axis: x}
+  - {name: front, model: furthest_particle, layer: water, axis: x}

@@ -30,4 +30,4 @@ phases:
 walls:
   - {name: tank, holds: [soil], slip: no_slip, layers: 3, box: {min: [0, 0], max: [2, 1], open: [top]}}
 probes:
-  - {name: runout, model: front, layer: soil, axis: x, origin: 0}
+  - {name: runout, model: furthest_particle, layer: soil, axis: x, origin: 0}

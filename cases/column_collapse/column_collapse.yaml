@@ -39,10 +39,16 @@ walls:
   - {name: base, holds: [soil], slip: no_slip, block: {min: [-0.01, -0.01], max: [1.2, 0.0], normal: [0, 1]}}
   - {name: back, holds: [soil], slip: free_slip, block: {min: [-0.01, 0.0], max: [0.0, 0.5], normal: [1, 0]}}
 probes:
-  - {name: runout, model: front, layer: soil, axis: x, origin: 0}
+  - {name: runout, model: furthest_particle, layer: soil, axis: x, origin: 0}
+  # The deposit's run-out (REFERENCES 3): the front of the rearmost 99 % of the mass, and the end
+  # of the part at least 3 particles thick.
+  - {name: runout_mass, model: mass_front, layer: soil, axis: x, origin: 0, fraction: 0.99}
+  - {name: runout_deposit, model: deposit_front, layer: soil, axis: x, origin: 0, min_particles: 3}
   - {name: plateau, model: surface_height, layer: soil, at: [0.01], band: 0.02}
   - {name: failure_angle, model: failure_line_angle, layer: soil, from: 0.02, to: 0.08}
   - {name: max_displacement, model: displacement, layer: soil}
   - {name: max_plastic_strain, model: field_maximum, layer: soil, field: plastic_strain}
 results:
   - {name: relative_runout, model: relative_change, probe: runout}
+  - {name: relative_runout_mass, model: relative_change, probe: runout_mass}
+  - {name: relative_runout_deposit, model: relative_change, probe: runout_deposit}

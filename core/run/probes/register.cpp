@@ -1,4 +1,5 @@
 #include "core/run/probes/probes.hpp"
+#include "core/run/probes/runout.hpp"
 
 namespace geosph {
 
@@ -32,7 +33,7 @@ void register_probes(ProbeRegistry<D>& r) {
        {"band", "m", 0.0, 0.0, 1e300, "width of the sampled band", false, "dx"}},
       "free-surface height of a layer above a horizontal position");
   r.add(
-      "front",
+      "furthest_particle",
       [](const Config& c, const World<D>& w) -> Ptr {
         const auto layer = probe_layer(c, w);
         const std::string axis = c.choice(
@@ -47,7 +48,40 @@ void register_probes(ProbeRegistry<D>& r) {
            D == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"},
            "x", "the axis of the front"),
        {"origin", "m", 0.0, -1e300, 1e300, "front measured from here"}},
-      "furthest extent of a layer along an axis");
+      "the single furthest particle of a layer along an axis, plus half a spacing (a water "
+      "front; for a deposit's run-out see mass_front and deposit_front)");
+  // The horizontal axes a run-out runs along.
+  const std::vector<std::string> horizontal =
+      D == 2 ? std::vector<std::string>{"x"} : std::vector<std::string>{"x", "y"};
+  r.add(
+      "mass_front",
+      [horizontal](const Config& c, const World<D>& w) -> Ptr {
+        const auto layer = probe_layer(c, w);
+        const std::string axis = c.choice("axis", "x", horizontal);
+        const double origin = c.number("origin", 0.0);
+        const double fraction = c.number("fraction", 0.99, Range::half_open(0.0, 1.0));
+        return std::make_unique<MassFrontProbe<D>>(c.string("name"), layer, axis[0] - 'x', origin,
+                                                   fraction, w.dx);
+      },
+      {ParamSpec::choice("axis", horizontal, "x", "the axis of the run-out"),
+       {"origin", "m", 0.0, -1e300, 1e300, "measured from here (the back wall)"},
+       {"fraction", "-", 0.99, 0.0, 1.0, "of the layer's mass behind the front", true}},
+      "run-out of a deposit: where the rearmost fraction (99 %) of the layer's mass ends");
+  r.add(
+      "deposit_front",
+      [horizontal](const Config& c, const World<D>& w) -> Ptr {
+        const auto layer = probe_layer(c, w);
+        const std::string axis = c.choice("axis", "x", horizontal);
+        const double origin = c.number("origin", 0.0);
+        const int min_particles = c.integer("min_particles", 3, Range::closed(1, 1000));
+        return std::make_unique<DepositFrontProbe<D>>(c.string("name"), layer, axis[0] - 'x',
+                                                      origin, min_particles, w.dx);
+      },
+      {ParamSpec::choice("axis", horizontal, "x", "the axis of the run-out"),
+       {"origin", "m", 0.0, -1e300, 1e300, "measured from here (the back wall)"},
+       {"min_particles", "-", 3, 1, 1000, "thickness, in particles, that still counts"}},
+      "run-out of a deposit: the end of its unbroken part at least 3 particles thick (columns "
+      "one spacing wide)");
   r.add(
       "pressure",
       [](const Config& c, const World<D>& w) -> Ptr {

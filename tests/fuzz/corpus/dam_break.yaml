@@ -37,7 +37,7 @@ walls:
     box: {min: [0, 0], max: [5.0, 1.5], open: [top]}
 probes:
   # escaped: particles whose centre has passed the first row of wall particles
-  - {name: front, model: front, layer: water, axis: x, origin: 0.0}
+  - {name: front, model: furthest_particle, layer: water, axis: x, origin: 0.0}
   - {name: volume, model: volume, layer: water}
   - {name: escaped, model: outside_count, layer: water, min: [0, 0], max: [5.0, 1.5], margin_spacings: 0.5}
 results:
