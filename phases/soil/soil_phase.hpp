@@ -177,32 +177,23 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     }
     auto& sigma = L.tensor("stress");
     auto& sigma_rate = L.tensor(rate_name("stress"));
-    const long batches = static_cast<long>((n + kBatch - 1) / kBatch);
-    batch_.resize(static_cast<std::size_t>(thread_count()));
-#pragma omp parallel
-    {
-      Batch& b = batch_[static_cast<std::size_t>(thread_index())];
-#pragma omp for schedule(static)
-      for (long c = 0; c < batches; ++c) {
-        const std::size_t i0 = static_cast<std::size_t>(c) * kBatch;
-        const std::size_t count = std::min(kBatch, n - i0);
-        for (std::size_t k = 0; k < count; ++k) {
-          Mat3 grad = Mat3::Zero();
-          grad.template topLeftCorner<D, D>() = velocity_gradient_[i0 + k];
-          b.strain_rate[k] = 0.5 * (grad + grad.transpose());
-          b.spin[k] = 0.5 * (grad - grad.transpose());
-        }
-        for (std::size_t k = 0; k < n_state; ++k) {
-          b.state[k] = state[k]->data() + i0;
-          b.state_rate[k] = state_rate[k]->data() + i0;
-        }
-        const SoilPoints pts{{sigma.data() + i0, count},
-                             {b.strain_rate.data(), count},
-                             {b.spin.data(), count},
-                             {b.state.data(), n_state}};
-        law_->rates(pts, {{sigma_rate.data() + i0, count}, {b.state_rate.data(), n_state}});
+    in_batches(n, [&](Batch& b, std::size_t i0, std::size_t count) {
+      for (std::size_t k = 0; k < count; ++k) {
+        Mat3 grad = Mat3::Zero();
+        grad.template topLeftCorner<D, D>() = velocity_gradient_[i0 + k];
+        b.strain_rate[k] = 0.5 * (grad + grad.transpose());
+        b.spin[k] = 0.5 * (grad - grad.transpose());
       }
-    }
+      for (std::size_t k = 0; k < n_state; ++k) {
+        b.state[k] = state[k]->data() + i0;
+        b.state_rate[k] = state_rate[k]->data() + i0;
+      }
+      const SoilPoints pts{{sigma.data() + i0, count},
+                           {b.strain_rate.data(), count},
+                           {b.spin.data(), count},
+                           {b.state.data(), n_state}};
+      law_->rates(pts, {{sigma_rate.data() + i0, count}, {b.state_rate.data(), n_state}});
+    });
   }
 
   // The stress leaps like the density, in the scheme's sequence (a forward-Euler stress beside
@@ -221,22 +212,13 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     std::vector<double>* state[kMaxState];
     for (std::size_t k = 0; k < n_state; ++k) state[k] = &L.scalar(state_names_[k]);
     auto& sigma = L.tensor("stress");
-    const long batches = static_cast<long>((n + kBatch - 1) / kBatch);
-    batch_.resize(static_cast<std::size_t>(thread_count()));
-#pragma omp parallel
-    {
-      Batch& b = batch_[static_cast<std::size_t>(thread_index())];
-#pragma omp for schedule(static)
-      for (long c = 0; c < batches; ++c) {
-        const std::size_t i0 = static_cast<std::size_t>(c) * kBatch;
-        const std::size_t count = std::min(kBatch, n - i0);
-        for (std::size_t k = 0; k < n_state; ++k) b.state[k] = state[k]->data() + i0;
-        law_->correct({{sigma.data() + i0, count},
-                       {b.strain_rate.data(), 0},
-                       {b.spin.data(), 0},
-                       {b.state.data(), n_state}});
-      }
-    }
+    in_batches(n, [&](Batch& b, std::size_t i0, std::size_t count) {
+      for (std::size_t k = 0; k < n_state; ++k) b.state[k] = state[k]->data() + i0;
+      law_->correct({{sigma.data() + i0, count},
+                     {b.strain_rate.data(), 0},
+                     {b.spin.data(), 0},
+                     {b.state.data(), n_state}});
+    });
   }
 
   void before_step(World<D>& w) override {
@@ -281,6 +263,22 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     std::array<Mat3, kBatch> strain_rate, spin;
     std::array<double*, kMaxState> state, state_rate;
   };
+
+  // Runs f(batch scratch, first, count) over [0, n) in batches of kBatch, spread over the threads.
+  template <class F>
+  void in_batches(std::size_t n, F&& f) {
+    const long batches = static_cast<long>((n + kBatch - 1) / kBatch);
+    batch_.resize(static_cast<std::size_t>(thread_count()));
+#pragma omp parallel
+    {
+      Batch& b = batch_[static_cast<std::size_t>(thread_index())];
+#pragma omp for schedule(static)
+      for (long c = 0; c < batches; ++c) {
+        const std::size_t i0 = static_cast<std::size_t>(c) * kBatch;
+        f(b, i0, std::min(kBatch, n - i0));
+      }
+    }
+  }
 
   // R = -eps sigma_a / rho^2 along principal directions with tensile sigma_a only (Gray et al.).
   void artificial_stress(ParticleSet<D>& L) {
