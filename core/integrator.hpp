@@ -50,19 +50,13 @@ class Integrator {
 
   // A new run: each leap's previous time level starts equal to its value.
   void start() {
-    for (const auto& lv : levels()) {
-      if (lv.advance != Advance::leap) continue;
-      auto& L = world.layers[lv.layer];
-      const FieldRef<D> value = field_named(L, lv.value);
-      const std::string prev = previous_name(lv.value);
-      add_field_like(L, prev, value);
-      std::visit(
-          [&](auto* v) {
-            auto* p = std::get<std::remove_const_t<decltype(v)>>(field_named(L, prev));
-            *p = *v;
-          },
-          value);
-    }
+    for (const auto& lv : levels())
+      if (lv.advance == Advance::leap) {
+        auto& L = world.layers[lv.layer];
+        add_field_like(L, previous_name(lv.value), field_named(L, lv.value));
+      }
+    for (std::size_t l = 0; l < world.layers.size(); ++l)
+      if (world.integrated[l]) start_particles(l, 0);
   }
 
   // Particles [first, size) of a layer entered during a run: their previous levels are their

@@ -29,7 +29,6 @@ namespace {
 
 template <int D>
 CaseOutcome run_dim(const Config& root, const CaseRequest& rq) {
-  if (root.has("strength_reduction")) read_strength_reduction(root);  // the driver's keys, checked
   const Registries<D> registries = case_registries<D>(root, builtin_registries<D>());
   auto cs = build_case<D>(root, registries);
   return run_built_case<D>(*cs, rq);

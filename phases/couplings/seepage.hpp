@@ -108,9 +108,9 @@ class SeepageCoupling final : public Component<D> {
     partial_density(w, 0);
   }
   void added(World<D>& w, std::size_t layer, std::size_t first) override {
-    if (layer != water_ && layer != soil_) return;
+    if (layer != water_) return;  // new soil takes its k in the next rate evaluation
     resistance(w);
-    if (layer == water_) partial_density(w, first);
+    partial_density(w, first);
   }
 
   // The law's k (and b) at every soil particle from its porosity, and gamma_w / k for the loops.
@@ -118,21 +118,20 @@ class SeepageCoupling final : public Component<D> {
     auto& S = w.layers[soil_];
     const std::size_t n = S.size();
     porosity_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) porosity_[i] = 1.0 - S.rho[i] / p_.grain_density;
+    darcy_factor_.resize(n);
     auto& k = S.scalar(kHydraulicConductivity);
     double* b = inertial_ ? S.scalar(kInertialCoefficient).data() : nullptr;
+    const double gamma_w = p_.water_density * kStandardGravity;
     constexpr std::size_t batch = 256;
     const long batches = static_cast<long>((n + batch - 1) / batch);
 #pragma omp parallel for schedule(static)
     for (long c = 0; c < batches; ++c) {
-      const std::size_t i0 = static_cast<std::size_t>(c) * batch;
-      const std::size_t count = std::min(batch, n - i0);
-      law_->resistance({{porosity_.data() + i0, count}, p_.water_density},
-                       {{k.data() + i0, count}, {b ? b + i0 : nullptr, b ? count : 0}});
+      const std::size_t i0 = static_cast<std::size_t>(c) * batch, i1 = std::min(i0 + batch, n);
+      for (std::size_t i = i0; i < i1; ++i) porosity_[i] = 1.0 - S.rho[i] / p_.grain_density;
+      law_->resistance({{porosity_.data() + i0, i1 - i0}, p_.water_density},
+                       {{k.data() + i0, i1 - i0}, {b ? b + i0 : nullptr, b ? i1 - i0 : 0}});
+      for (std::size_t i = i0; i < i1; ++i) darcy_factor_[i] = gamma_w / k[i];
     }
-    darcy_factor_.resize(n);
-    const double gamma_w = p_.water_density * kStandardGravity;
-    for (std::size_t i = 0; i < n; ++i) darcy_factor_[i] = gamma_w / k[i];
   }
 
   // The porosity of the water particles, before the water's pressure is computed from it, and

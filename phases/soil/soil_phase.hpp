@@ -138,7 +138,8 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
       rates_stage.from(w.layers[wall.layer].name(), at_wall);
     }
     out.push_back(std::move(rates_stage));
-    std::vector<std::string> law_reads{"velocity_gradient", "stress"}, law_writes{"stress_rate"};
+    std::vector<std::string> law_reads{"velocity_gradient", "stress"},
+        law_writes{rate_name("stress")};
     for (const auto& s : state_names_) {
       law_reads.push_back(s);
       law_writes.push_back(rate_name(s));
