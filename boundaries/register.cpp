@@ -1,8 +1,11 @@
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "boundaries/dummy_wall.hpp"
+#include "boundaries/load_model.hpp"
 #include "boundaries/stress_wall.hpp"
+#include "boundaries/surface_traction.hpp"
 #include "boundaries/wall_model.hpp"
 
 namespace geosph {
@@ -82,5 +85,68 @@ void register_walls(WallRegistry<D>& r) {
 
 template void register_walls<2>(WallRegistry<2>&);
 template void register_walls<3>(WallRegistry<3>&);
+
+namespace {
+// The particles of the row at an axis-aligned face (min = max on one axis, the normal): those
+// within 0.75 dx of its plane and inside its span; each gets an equal share of its area.
+template <int D>
+void share_face(const Config& c, ParticleSet<D>& L, std::vector<double>& area, double dx) {
+  const Config f = c.child("face");
+  const Vec<D> lo = f.vec<D>("min"), hi = f.vec<D>("max");
+  int axis = -1;
+  double extent = 1.0;
+  for (int d = 0; d < D; ++d) {
+    if (hi[d] < lo[d]) f.fail("max", "must not be below min on any axis");
+    if (hi[d] - lo[d] < 1e-9 * dx) {
+      if (axis >= 0) f.fail("max", "a face is flat on exactly one axis (min = max there)");
+      axis = d;
+    } else {
+      extent *= hi[d] - lo[d];
+    }
+  }
+  if (axis < 0) f.fail("max", "a face is flat on one axis: give min = max on its normal axis");
+  f.done();
+  std::vector<std::size_t> under;
+  for (std::size_t i = 0; i < L.owned(); ++i) {
+    bool inside = std::abs(L.x[i][axis] - lo[axis]) <= 0.75 * dx;
+    for (int d = 0; d < D; ++d)
+      if (d != axis) inside = inside && L.x[i][d] >= lo[d] && L.x[i][d] <= hi[d];
+    if (inside) under.push_back(i);
+  }
+  if (under.empty())
+    c.fail("face", "no particle of layer '" + L.name() +
+                       "' lies within 0.75 dx of the face: put it on the layer's surface");
+  for (std::size_t i : under) area[i] = extent / static_cast<double>(under.size());
+}
+}  // namespace
+
+template <int D>
+void register_loads(LoadRegistry<D>& r) {
+  r.add(
+      "surface_traction",
+      [](const Config& c, World<D>& w) -> std::unique_ptr<Component<D>> {
+        const std::string name = c.string("name");
+        const std::string layer = c.string("layer");
+        if (!w.has_layer(layer)) c.fail("layer", "no layer named '" + layer + "'");
+        auto& L = w.layers[w.layer_index(layer)];
+        const std::string area = name + "_area";
+        if (L.has_scalar(area)) c.fail("name", "layer '" + layer + "' has a field '" + area + "'");
+        L.add_scalar(area);
+        share_face<D>(c, L, L.scalar(area), w.dx);
+        const Vec<D> traction = c.vec<D>("traction");
+        const double ramp = c.number("ramp", 0.0, Range::non_negative());
+        return std::make_unique<SurfaceTraction<D>>(name, w.layer_index(layer), area, traction,
+                                                    ramp);
+      },
+      {ParamSpec::word("layer", "the loaded layer"),
+       ParamSpec::vector("face.min", "m", "D", "a corner of the loaded face (on the surface)"),
+       ParamSpec::vector("face.max", "m", "D", "the other corner; equal to min on the normal axis"),
+       ParamSpec::vector("traction", "Pa", "D", "force per face area, e.g. [0, -10000] downward"),
+       {"ramp", "s", 0.0, 0.0, 1e300, "rises linearly from zero over this time (0: at once)"}},
+      "a traction passed whole to the particles of the layer's row at an axis-aligned face");
+}
+
+template void register_loads<2>(LoadRegistry<2>&);
+template void register_loads<3>(LoadRegistry<3>&);
 
 }  // namespace geosph

@@ -10,12 +10,14 @@
 
 namespace geosph {
 
-// One particle placed from a block or a source: where, how fast, and the height of the
-// surface above it (its top, or the ground profile).
+// One particle placed from a block or a source: where, how fast, the height of the surface
+// above it (its top, or the ground profile), and for a fluid the pressure it starts at on top of
+// the hydrostatic one (Pa; an undrained load carried by the pore water).
 template <int D>
 struct PlacedParticle {
   Vec<D> x, v;
   double top;
+  double pressure = 0.0;
 };
 
 template <int D>

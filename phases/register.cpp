@@ -20,7 +20,7 @@ void register_phases(PhaseRegistry<D>& r) {
        ParamSpec::choice("wall_slip", {"no_slip", "free_slip"}, "no_slip", "at dummy walls"),
        ParamSpec::choice("initial_pressure", {"hydrostatic", "none"}, "hydrostatic",
                          "hydrostatic: the density of the pressure below the block's top"),
-       ParamSpec::table("blocks", "list of {min, max, velocity, surface}")},
+       ParamSpec::table("blocks", "list of {min, max, velocity, surface, pressure}")},
       "weakly compressible water (seed paper): continuity, momentum, artificial viscosity, XSPH, "
       "delta-SPH; pore water where a seepage coupling joins it to a soil");
   r.add(

@@ -21,6 +21,7 @@ target_compile_definitions(test_outputs PRIVATE GEOSPH_BINARY="$<TARGET_FILE:geo
 add_dependencies(test_outputs geosph geosph-bench)
 geosph_test(test_walls unit)
 geosph_test(test_soil_walls unit)
+geosph_test(test_surface_traction unit)
 geosph_test(test_restart unit)
 target_compile_definitions(test_restart PRIVATE GEOSPH_BINARY="$<TARGET_FILE:geosph>")
 add_dependencies(test_restart geosph)

@@ -368,6 +368,12 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
           b.fail("max", "must be at least one spacing above min on every axis");
       check_whole_spacings<D>(b, "max", lo, hi, dx);
       const Vec<D> v = b.vec<D>("velocity", Vec<D>::Zero());
+      // A fluid block may start at a pressure above its hydrostatic one (an undrained load).
+      const double pressure = b.number("pressure", 0.0);
+      if (pressure != 0.0 && !e.phase->fluid())
+        b.fail("pressure",
+               "only a fluid layer's block starts at a pressure; layer '" + name +
+                   "' is not a fluid (a soil block's stress comes from initial_stress)");
       // An optional ground profile [[x, height], ...]: only particles below it are kept (a slope).
       std::vector<std::vector<double>> surface;
       if (b.has("surface")) {
@@ -390,7 +396,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
           top = std::min(top, surface[k - 1][1] + s * (surface[k][1] - surface[k - 1][1]));
           if (x[D - 1] > top) continue;
         }
-        e.placed.push_back({x, v, top});
+        e.placed.push_back({x, v, top, pressure});
       }
     }
     pc.done();
@@ -492,9 +498,23 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     e.phase->place(world, e.placed);
     e.placed = {};
   }
+  // Loads act on the placed particles of a layer.
+  std::vector<std::unique_ptr<Component<D>>> loads;
+  std::set<std::string> load_names;
+  for (const auto& lc : root.list("loads")) {
+    const std::string name = lc.string("name");
+    check_name<D>(lc, "name", name);
+    if (!load_names.insert(name).second) lc.fail("name", "two loads named '" + name + "'");
+    const std::string model = lc.string("model");
+    if (!reg.loads.contains(model)) lc.fail("model", reg.loads.unknown_message(model));
+    loads.push_back(reg.loads.create(model, lc, world));
+    lc.done();
+  }
   // The walls' components are first in the list (their factories added them), then the
-  // couplings, the phases and the crossing monitors of thin walls (a leak through a sheet pile).
+  // couplings, the loads, the phases and the crossing monitors of thin walls (a leak through a
+  // sheet pile).
   for (auto& c : couplings) sim.components.push_back(std::move(c));
+  for (auto& c : loads) sim.components.push_back(std::move(c));
   for (auto& e : phases) sim.components.push_back(std::move(e.phase));
   if constexpr (D == 2) {
     for (const auto& t : thin_walls)

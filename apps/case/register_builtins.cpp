@@ -11,6 +11,7 @@ void register_builtins(Registries<D>& r) {
   register_equations_of_state(r.eos);
   register_soil_models(r.soil_models);
   register_walls<D>(r.walls);
+  register_loads<D>(r.loads);
   register_seepage_laws(r.seepage_laws);
   register_probes<D>(r.probes);
   register_results(r.results);

@@ -1,6 +1,7 @@
 // Every registry of models a case can name, filled with the built-ins by register_builtins().
 #pragma once
 
+#include "boundaries/load_model.hpp"
 #include "boundaries/wall_model.hpp"
 #include "constitutive/eos/equation_of_state.hpp"
 #include "constitutive/soil/soil_model.hpp"
@@ -23,6 +24,7 @@ struct Registries {
   EosRegistry eos{"equation of state"};
   SoilModelRegistry soil_models{"soil model"};
   WallRegistry<D> walls{"wall model"};
+  LoadRegistry<D> loads{"load model"};
   SeepageLawRegistry seepage_laws{"seepage model"};
   ProbeRegistry<D> probes{"probe"};
   ResultRegistry results{"result"};

@@ -52,8 +52,8 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
   FluidLayer* fluid() override { return this; }
   double wall_density() const override { return eos_->reference_density(); }
 
-  // At rest or at the block's velocity; the density in hydrostatic balance below the block's top
-  // when asked, the mass of a lattice cell at that density.
+  // At rest or at the block's velocity; the density of the block's pressure plus, when asked,
+  // the hydrostatic one below the block's top; the mass of a lattice cell at that density.
   void place(World<D>& w, const std::vector<PlacedParticle<D>>& particles) override {
     auto& L = w.layers[layer_];
     L.reserve(L.size() + particles.size());
@@ -61,8 +61,9 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
     const double mass = rho0 * std::pow(w.dx, D);
     const double g_abs = w.gravity.norm();
     for (const auto& pt : particles) {
-      double rho = rho0;
-      if (params_.hydrostatic_start) rho = eos_->density(rho0 * g_abs * (pt.top - pt.x[D - 1]));
+      double p = pt.pressure;
+      if (params_.hydrostatic_start) p += rho0 * g_abs * (pt.top - pt.x[D - 1]);
+      const double rho = p == 0.0 ? rho0 : eos_->density(p);
       L.push_back(pt.x, pt.v, mass * rho / rho0, rho);
     }
   }

@@ -1,0 +1,10 @@
+# expect: key 'loads.0.face.max': a face is flat on one axis: give min = max on its normal axis
+name: bad
+particles: {dx: 0.1}
+time: {end: 0.1}
+phases:
+  - {name: soil, model: soil, density: 2000, law: {model: linear_elastic, young_modulus: 1.0e6},
+     blocks: [{min: [0, 0], max: [1, 1]}]}
+loads:
+  - {name: plate, model: surface_traction, layer: soil, face: {min: [0, 0.5], max: [1, 1]},
+     traction: [0, -1000]}

@@ -1,0 +1,7 @@
+# expect: key 'phases.0.blocks.0.pressure': only a fluid layer's block starts at a pressure
+name: bad
+particles: {dx: 0.1}
+time: {end: 0.1}
+phases:
+  - {name: soil, model: soil, density: 2000, law: {model: linear_elastic, young_modulus: 1.0e6},
+     blocks: [{min: [0, 0], max: [1, 1], pressure: 1000}]}
