@@ -2,6 +2,12 @@
 // docs/VALIDATION.md.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "tests/case_runner.hpp"
 
 using namespace geosph;
@@ -95,4 +101,54 @@ TEST(SubmergedSoil3D, PorePressureAndEffectiveStressAtRest) {
   EXPECT_LT(r.results.at("max_pore_pressure_error"), 0.02);
   EXPECT_LT(r.results.at("max_sigma_v_error"), 0.1);
   EXPECT_NEAR(r.results.at("mudline"), 0.3, 1e-3);
+}
+
+namespace {
+// Terzaghi's excess pore pressure u/u0 at depth z below the drained top, and the degree of
+// consolidation U (REFERENCES 4), H the drainage path.
+double terzaghi_u(double z, double tv, double h) {
+  double s = 0.0;
+  for (int m = 0; m < 200; ++m) {
+    const double big_m = std::numbers::pi * (2 * m + 1) / 2.0;
+    s += 2.0 / big_m * std::sin(big_m * z / h) * std::exp(-big_m * big_m * tv);
+  }
+  return s;
+}
+double terzaghi_degree(double tv) {
+  double s = 0.0;
+  for (int m = 0; m < 200; ++m) {
+    const double big_m = std::numbers::pi * (2 * m + 1) / 2.0;
+    s += 2.0 / (big_m * big_m) * std::exp(-big_m * big_m * tv);
+  }
+  return 1.0 - s;
+}
+}  // namespace
+
+// Terzaghi consolidation, the Morikawa & Asai set at dx = 0.02 m: U from the settlement within
+// 0.02 at Tv = 0.05, 0.197, 0.848 (Tv from the model's cv*, cases/consolidation/README.md), and
+// the pore pressure at five depths within 5 % of u0 (L2) of the isochrone. Disabled: the soil at
+// zero effective stress is not stable yet (docs/VALIDATION.md, "Terzaghi consolidation").
+TEST(Consolidation, DISABLED_TerzaghiDegreeOfConsolidation) {
+  const auto r = run("consolidation/consolidation.yaml",
+                     {"particles.dx=0.02", "output.probe_interval=0.001"}, "terzaghi");
+  const double e = 10e6, nu = 0.3, n = 0.3, k = 1e-3, gamma_w = 1000.0 * 9.81, q = 1e4;
+  const double k_w = 1000.0 * 450.0 * 450.0;
+  const double e_oed = e * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
+  const double cv = k / (gamma_w * (1.0 / e_oed + n / k_w)), final_settlement = q / e_oed;
+  const auto& t = r.report.series.t;
+  const auto& settlement = r.report.series.of("settlement");
+  const std::vector<std::pair<std::string, double>> depths{
+      {"p_z010", 0.1}, {"p_z025", 0.25}, {"p_z050", 0.5}, {"p_z075", 0.75}, {"p_z100", 0.995}};
+  for (double tv : {0.05, 0.197, 0.848}) {
+    std::size_t k_at = 0;
+    while (k_at + 1 < t.size() && cv * t[k_at] < tv) ++k_at;
+    const double tv_at = cv * t[k_at];
+    EXPECT_NEAR(settlement[k_at] / final_settlement, terzaghi_degree(tv_at), 0.02) << "Tv " << tv;
+    double err2 = 0.0;
+    for (const auto& [probe, z] : depths) {
+      const double du = r.report.series.of(probe)[k_at] / q - terzaghi_u(z, tv_at, 1.0);
+      err2 += du * du;
+    }
+    EXPECT_LT(std::sqrt(err2 / depths.size()), 0.05) << "Tv " << tv;
+  }
 }
