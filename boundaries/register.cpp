@@ -41,10 +41,14 @@ void register_walls(WallRegistry<D>& r) {
       [](const Config& c, WallContext<D>& ctx) {
         if (ctx.solid) {
           // Soil: the wall carries the extrapolated stress; no slip, free slip or friction.
-          ctx.sim.world.layers[ctx.layer].add_tensor("stress");
-          ctx.sim.components.push_back(
-              std::make_unique<StressWall<D>>(c.string("name"), ctx.layer, ctx.solid->layer()));
-          ctx.solid->add_stress_wall(ctx.layer, soil_contact(c, *ctx.solid));
+          auto& wall = ctx.sim.world.layers[ctx.layer];
+          wall.add_tensor("stress");
+          const WallContact contact = soil_contact(c, *ctx.solid);
+          const bool free_slip = contact.slip == WallContact::Slip::free_slip;
+          if (free_slip) wall.add_vector(kSlipVelocity);
+          ctx.sim.components.push_back(std::make_unique<StressWall<D>>(
+              c.string("name"), ctx.layer, ctx.solid->layer(), free_slip));
+          ctx.solid->add_stress_wall(ctx.layer, contact);
           return;
         }
         if (!ctx.fluid) c.fail_here("a dummy wall needs a water or soil layer to hold");

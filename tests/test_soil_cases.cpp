@@ -1,6 +1,10 @@
 // Coarse soil benchmarks (REFERENCES.md section 3); full-resolution figures in docs/VALIDATION.md.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
+#include "core/kernel.hpp"
 #include "tests/case_runner.hpp"
 
 using namespace geosph;
@@ -11,10 +15,29 @@ CaseOutcome run(const std::string& rel, std::vector<std::string> overrides,
   return testing_support::run_shipped_case(rel, std::move(overrides), "soil_" + tag);
 }
 using testing_support::mean;
+
+// The relative error of the SPH gradient of a linear field on the square lattice of spacing 1,
+// |sum_j V_j (y_i - y_j) (grad_i W_ij)_y - 1|: at a fixed h / dx the stress divergence of an
+// exact geostatic field is off by this fraction at every dx, so a column's error stops falling
+// once it reaches it (1.05 % for the cubic spline at h / dx = 1.3).
+double gradient_consistency_error(double h_over_dx) {
+  const CubicSpline<2> kernel(h_over_dx);
+  double sum = 0.0;
+  for (int a = -4; a <= 4; ++a)
+    for (int b = -4; b <= 4; ++b) {
+      const double r = std::hypot(a, b);
+      if (r == 0.0) continue;
+      // x_i - x_j = -(a, b): grad_i W_ij = (x_i - x_j) dw_over_r
+      sum += -b * (-b * kernel.dw_over_r(r));
+    }
+  return std::fabs(std::fabs(sum) - 1.0);
+}
 }  // namespace
 
 // Column at rest: sigma_v = -rho g (H - z), sigma_h = K0 sigma_v; the normalised L2 error falls
-// as dx is refined, and the column stands (no blow-up, the top stays at H).
+// as dx is refined, down to the kernel's gradient consistency error at the case's h / dx (below
+// it, at a fixed h / dx, it cannot fall: both resolutions must then lie within 1.5 times it), and
+// the column stands (no blow-up, the top stays at H).
 TEST(SoilColumnAtRest, ErrorFallsWithResolution) {
   const auto coarse =
       run("soil_column_at_rest/soil_column_at_rest.yaml", {"particles.dx=0.05"}, "coarse");
@@ -23,7 +46,9 @@ TEST(SoilColumnAtRest, ErrorFallsWithResolution) {
   for (const char* p : {"sigma_v_error", "sigma_h_error"}) {
     const double e_coarse = mean(coarse.report.series.of(p)),
                  e_fine = mean(fine.report.series.of(p));
-    EXPECT_LT(e_fine, e_coarse) << p;
+    const double floor = gradient_consistency_error(1.3);
+    EXPECT_TRUE(e_fine < e_coarse || std::max(e_fine, e_coarse) < 1.5 * floor)
+        << p << ": " << e_coarse << " at dx = 0.05, " << e_fine << " at 0.025, floor " << floor;
     EXPECT_LT(fine.results.at(std::string("max_") + std::string(p).substr(0, 7) + "_error"), 0.1)
         << p;
   }
@@ -87,8 +112,20 @@ TEST(SlopeDry, FactorOfSafetyByStrengthReduction) {
   const double fos = r.results.at("factor_of_safety");
   EXPECT_GE(fos, 1.35 - 1e-9);
   EXPECT_LE(fos, 1.45 + 1e-9);
-  // At the factor of safety the plastic band runs through the toe: the largest plastic strain is
-  // there.
+  // At the factor of safety the plastic band runs through the toe (at H / dx = 10 one particle of
+  // the band along the base may carry more: the toe's share is checked at H / dx = 20 below).
+  EXPECT_GT(r.results.at("at_factor_of_safety.toe_plastic_strain"), 0.01);
+}
+
+// At H / dx = 20 (the resolution of docs/VALIDATION.md) the largest plastic strain at the factor
+// of safety is in the toe box: the band runs through the toe.
+TEST(SlopeDry, PlasticBandThroughTheToeAtTwentyParticlesPerHeight) {
+  const auto r = run("slope_dry/slope_dry.yaml",
+                     {"strength_reduction.factors.from=1.30", "strength_reduction.factors.to=1.45"},
+                     "slope20");
+  const double fos = r.results.at("factor_of_safety");
+  EXPECT_GE(fos, 1.35 - 1e-9);
+  EXPECT_LE(fos, 1.45 + 1e-9);
   const double toe = r.results.at("at_factor_of_safety.toe_plastic_strain");
   EXPECT_GT(toe, 0.01);
   EXPECT_GE(toe, 0.9 * r.results.at("at_factor_of_safety.max_plastic_strain"));

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
@@ -100,14 +101,14 @@ TEST(SoilWall, BlockStaysBelowTheWallFrictionAngle) {
   EXPECT_LT(std::fabs(a), 0.01 * kG * std::sin(rad(10.0)));
 }
 
-// Red: the block slides at 4.58 m/s^2 against g sin(beta) = 4.905: the free-slip wall takes the
-// soil's shear stress as its own (even in the shear), so it passes shear. Making the wall's shear
-// odd (zero traction on the wall plane) passes this test but moved the slope's plastic band off
-// the toe and the submerged column's sigma'_h convergence (tests/test_soil_cases.cpp,
-// tests/test_seepage_cases.cpp).
-TEST(SoilWall, DISABLED_FreeSlipHoldsNoShear) {
+// A free-slip wall is a mirror (its stress reflected in its plane): it passes no shear, and the
+// block slides at g sin(beta) (4.894 against 4.905 m/s^2; it slid at 4.58 while the wall copied
+// the soil's shear).
+TEST(SoilWall, FreeSlipHoldsNoShear) {
   auto free = build(block_case(30.0, "free_slip", "k0"));
-  EXPECT_NEAR(sliding_acceleration(*free, 0.05, 0.2), kG * 0.5, 0.02 * kG * 0.5);
+  const double a = sliding_acceleration(*free, 0.05, 0.2);
+  EXPECT_NEAR(a, kG * 0.5, 0.02 * kG * 0.5);
+  std::printf("free slip at 30 deg: %.4f m/s^2 (g sin beta %.4f)\n", a, kG * 0.5);
 }
 
 TEST(SoilWall, NoSlipHoldsTheBlock) {

@@ -141,6 +141,7 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     for (const auto& wall : walls_) {
       std::vector<std::string> at_wall{"x", "v", "m", "rho", "stress"};
       if (wall.contact.slip != WallContact::Slip::no_slip) at_wall.push_back("normal");
+      if (wall.contact.slip == WallContact::Slip::free_slip) at_wall.push_back(kSlipVelocity);
       rates_stage.from(w.layers[wall.layer].name(), at_wall);
     }
     out.push_back(std::move(rates_stage));
@@ -364,8 +365,11 @@ struct SoilRates {
 };
 
 // The soil's sources by kind: the soil itself (artificial stress between soil particles), a
-// no-slip stress wall, a free-slip one (the wall moves with the soil particle along it), a
-// frictional one (the shear traction on the wall plane limited; free-slip motion where it is).
+// no-slip stress wall, a free-slip one (a mirror: the wall's stress reflected in its plane, its
+// velocity the mirrored soil velocity; a wall that copied the soil's shear and moved with each
+// particle did work on the sliding soil and grew a zero-stress column into a blow-up), a
+// frictional one (the shear traction on the wall plane limited; moving with the particle along
+// the wall where it is).
 enum class SoilSource { soil, no_slip_wall, free_slip_wall, frictional_wall };
 
 template <int D, SoilSource Kind>
@@ -375,6 +379,7 @@ struct SoilPairs {
   const std::vector<Mat3>* stress;    // the source's stress
   const std::vector<Vec<D>>* normal;  // a free-slip or frictional wall's normals; else null
   double friction = 0.0;              // a frictional wall's tan(phi_wall)
+  const std::vector<Vec<D>>* slip_velocity = nullptr;  // a free-slip wall's; else null
 
   void interact(typename SoilRates<D>::Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
                 const Pair<D>& pr) const {
@@ -383,13 +388,17 @@ struct SoilPairs {
     const auto& sigma_j = *stress;
     MatD stress_j = sigma_j[j].template topLeftCorner<D, D>();
     Vec<D> vj = o.v[j];
-    if constexpr (Kind == SoilSource::free_slip_wall || Kind == SoilSource::frictional_wall) {
+    if constexpr (Kind == SoilSource::free_slip_wall) {
       const Vec<D> n = (*normal)[j];
-      bool slides = true;
-      if constexpr (Kind == SoilSource::frictional_wall)
-        slides = n.squaredNorm() > 0.0 &&
-                 cap_shear(r->sigma[i].template topLeftCorner<D, D>(), n, stress_j);
-      if (slides) vj = self.v[i] - self.v[i].dot(n) * n;  // the wall moves with it along the wall
+      const MatD mirror = MatD::Identity() - 2.0 * n * n.transpose();
+      stress_j = mirror * stress_j * mirror;
+      vj = (*slip_velocity)[j];
+    }
+    if constexpr (Kind == SoilSource::frictional_wall) {
+      const Vec<D> n = (*normal)[j];
+      if (n.squaredNorm() > 0.0 &&
+          cap_shear(r->sigma[i].template topLeftCorner<D, D>(), n, stress_j))
+        vj = self.v[i] - self.v[i].dot(n) * n;  // the wall moves with it along the wall
     }
     const double rho_i = self.rho[i], rho_j = o.rho[j], mj = o.m[j];
     const Vec<D> vij = self.v[i] - vj;
@@ -465,7 +474,9 @@ void SoilPhase<D>::rates(World<D>& w) {
         walls.push_back({{wall.layer, &W}, NoSlip{&dest, stress, nullptr}});
         break;
       case WallContact::Slip::free_slip:
-        walls.push_back({{wall.layer, &W}, FreeSlip{&dest, stress, &W.vector("normal")}});
+        walls.push_back({{wall.layer, &W},
+                         FreeSlip{&dest, stress, &W.vector("normal"), 0.0,
+                                  &W.vector(kSlipVelocity)}});
         break;
       case WallContact::Slip::frictional:
         walls.push_back(
