@@ -12,8 +12,9 @@ inline const std::string kSlipVelocity = "slip_velocity";
 
 // How a stress wall holds the soil along its face: without limit (no slip: the wall at rest in
 // the soil's velocity gradient), as a mirror (free slip: the wall's stress and velocity are the
-// soil's reflected in the wall plane, so no shear traction acts on that plane), or by Coulomb friction (the shear traction on the wall plane at most tan(phi_wall) times
-// the normal compression; where it is at that limit the soil slides).
+// soil's reflected in the wall plane, so no shear traction acts on that plane), or by Coulomb
+// friction (the shear traction on the wall plane at most tan(phi_wall) times the normal
+// compression; where it is at that limit the soil slides).
 struct WallContact {
   enum class Slip { no_slip, free_slip, frictional };
   Slip slip = Slip::no_slip;
