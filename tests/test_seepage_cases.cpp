@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 #include <utility>
@@ -126,9 +127,8 @@ double terzaghi_degree(double tv) {
 
 // Terzaghi consolidation, the Morikawa & Asai set at dx = 0.02 m: U from the settlement within
 // 0.02 at Tv = 0.05, 0.197, 0.848 (Tv from the model's cv*, cases/consolidation/README.md), and
-// the pore pressure at five depths within 5 % of u0 (L2) of the isochrone. Disabled: the soil at
-// zero effective stress is not stable yet (docs/VALIDATION.md, "Terzaghi consolidation").
-TEST(Consolidation, DISABLED_TerzaghiDegreeOfConsolidation) {
+// the pore pressure at five depths within 5 % of u0 (L2) of the isochrone (REFERENCES 4).
+TEST(Consolidation, TerzaghiDegreeOfConsolidation) {
   const auto r = run("consolidation/consolidation.yaml",
                      {"particles.dx=0.02", "output.probe_interval=0.001"}, "terzaghi");
   const double e = 10e6, nu = 0.3, n = 0.3, k = 1e-3, gamma_w = 1000.0 * 9.81, q = 1e4;
@@ -149,6 +149,9 @@ TEST(Consolidation, DISABLED_TerzaghiDegreeOfConsolidation) {
       const double du = r.report.series.of(probe)[k_at] / q - terzaghi_u(z, tv_at, 1.0);
       err2 += du * du;
     }
-    EXPECT_LT(std::sqrt(err2 / depths.size()), 0.05) << "Tv " << tv;
+    const double l2 = std::sqrt(err2 / depths.size());
+    EXPECT_LT(l2, 0.05) << "Tv " << tv;
+    std::printf("Tv %.3f: U %.4f (Terzaghi %.4f), isochrone L2 %.4f\n", tv_at,
+                settlement[k_at] / final_settlement, terzaghi_degree(tv_at), l2);
   }
 }

@@ -40,6 +40,9 @@ phases:
     porosity: 0.3
     law: {model: linear_elastic, young_modulus: 10.0e6, poisson_ratio: 0.3}
     viscosity: {alpha: 0.1, beta: 0}
+    # Nothing is in tension here; at zero effective stress the artificial stress grows a
+    # spurious mode of alternating rows (docs/VALIDATION.md), so it is off.
+    artificial_stress: {epsilon: 0}
     initial_stress: {model: none}
     blocks:
       - {min: [0, 0], max: [0.06, 1.0]}
@@ -48,9 +51,14 @@ couplings:
     between: [soil, water]
     law: {model: darcy, hydraulic_conductivity: 1.0e-3}
 walls:
+  # Frictionless sides that hold the soil end at its surface: wall rows beside the free water
+  # would carry the loaded top's stress above the surface and push the soil's top rows down
+  # (about 10 % more stress in the column, docs/VALIDATION.md); above it they hold the water only.
   - {name: base, holds: [water, soil], slip: no_slip, block: {min: [-0.06, -0.06], max: [0.12, 0.0], normal: [0, 1]}}
-  - {name: left, holds: [water, soil], slip: free_slip, block: {min: [-0.06, 0.0], max: [0.0, 1.12], normal: [1, 0]}}
-  - {name: right, holds: [water, soil], slip: free_slip, block: {min: [0.06, 0.0], max: [0.12, 1.12], normal: [-1, 0]}}
+  - {name: left, holds: [water, soil], slip: free_slip, block: {min: [-0.06, 0.0], max: [0.0, 1.0], normal: [1, 0]}}
+  - {name: right, holds: [water, soil], slip: free_slip, block: {min: [0.06, 0.0], max: [0.12, 1.0], normal: [-1, 0]}}
+  - {name: left_top, holds: [water], block: {min: [-0.06, 1.0], max: [0.0, 1.12], normal: [1, 0]}}
+  - {name: right_top, holds: [water], block: {min: [0.06, 1.0], max: [0.12, 1.12], normal: [-1, 0]}}
 loads:
   - {name: surcharge, model: surface_traction, layer: soil, face: {min: [0, 1.0], max: [0.06, 1.0]}, traction: [0, -10000]}
 probes:
