@@ -1,5 +1,5 @@
 // The soil probes on made-up states with known answers: displacement, failure-line angle and
-// the field maximum over a box.
+// the field maximum over a box, the total stress against a load.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -84,4 +84,29 @@ TEST(Probes, RunOutOfTheDepositNotOfTheFilm) {
   EXPECT_NEAR(MassFrontProbe<2>("m", 0, 0, 0.0, 0.86, w.dx).sample(w), 0.10, 1e-12);
   // One particle thick counts as deposit when asked: then the film is in, but not past its gap.
   EXPECT_NEAR(DepositFrontProbe<2>("d", 0, 0, 0.0, 1, w.dx).sample(w), 0.10, 1e-12);
+}
+
+// A column whose effective stress and pore pressure sum to -q except in one particle of ten
+// that is 10 % off: the normalised L2 error over the column is 0.1 / sqrt(10); a box without
+// that particle sees none.
+TEST(Probes, TotalStressErrorAgainstTheLoad) {
+  World<2> w;
+  w.dx = 0.01;
+  auto& L = w.layers[w.add_layer("soil", true)];
+  L.add_tensor("stress");
+  L.add_scalar("pore_pressure");
+  const double q = 1e4;
+  for (int j = 0; j < 10; ++j) {
+    L.push_back(Vec<2>(0.005, 0.005 + 0.01 * j), Vec<2>::Zero(), 1.0, 1.0);
+    const double p = 1000.0 * j, total = j == 9 ? -1.1 * q : -q;
+    Mat3 s = Mat3::Zero();
+    s(1, 1) = total + p;
+    L.tensor("stress").back() = s;
+    L.scalar("pore_pressure").back() = p;
+  }
+  const Vec<2> inf = Vec<2>::Constant(std::numeric_limits<double>::infinity());
+  TotalStressErrorProbe<2> all("e", 0, -q, -inf, inf);
+  EXPECT_NEAR(all.sample(w), 0.1 / std::sqrt(10.0), 1e-12);
+  TotalStressErrorProbe<2> below("e", 0, -q, -inf, Vec<2>(1.0, 0.09));
+  EXPECT_NEAR(below.sample(w), 0.0, 1e-15);
 }

@@ -127,7 +127,9 @@ double terzaghi_degree(double tv) {
 
 // Terzaghi consolidation, the Morikawa & Asai set at dx = 0.02 m: U from the settlement within
 // 0.02 at Tv = 0.05, 0.197, 0.848 (Tv from the model's cv*, cases/consolidation/README.md), and
-// the pore pressure at five depths within 5 % of u0 (L2) of the isochrone (REFERENCES 4).
+// the pore pressure at five depths within 5 % of u0 (L2) of the isochrone, and sigma'_v - p_w
+// within 5 % (L2) of -q below the loaded row (REFERENCES 4 gives no figure for it: the
+// isochrones' 5 %).
 TEST(Consolidation, TerzaghiDegreeOfConsolidation) {
   const auto r = run("consolidation/consolidation.yaml",
                      {"particles.dx=0.02", "output.probe_interval=0.001"}, "terzaghi");
@@ -151,7 +153,9 @@ TEST(Consolidation, TerzaghiDegreeOfConsolidation) {
     }
     const double l2 = std::sqrt(err2 / depths.size());
     EXPECT_LT(l2, 0.05) << "Tv " << tv;
-    std::printf("Tv %.3f: U %.4f (Terzaghi %.4f), isochrone L2 %.4f\n", tv_at,
-                settlement[k_at] / final_settlement, terzaghi_degree(tv_at), l2);
+    EXPECT_LT(r.report.series.of("total_stress_error")[k_at], 0.05) << "Tv " << tv;
+    std::printf("Tv %.3f: U %.4f (Terzaghi %.4f), isochrone L2 %.4f, total stress L2 %.4f\n", tv_at,
+                settlement[k_at] / final_settlement, terzaghi_degree(tv_at), l2,
+                r.report.series.of("total_stress_error")[k_at]);
   }
 }

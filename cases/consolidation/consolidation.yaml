@@ -68,3 +68,5 @@ probes:
   - {name: p_z050, model: pressure, layer: water, at: [0.03, 0.5]}
   - {name: p_z075, model: pressure, layer: water, at: [0.03, 0.25]}
   - {name: p_z100, model: pressure, layer: water, at: [0.03, 0.005]}
+  # sigma'_v - p_w = -q below the loaded row (the surface row carries the traction itself)
+  - {name: total_stress_error, model: total_stress_error, layer: soil, target: -10000, max: [0.06, 0.98]}

@@ -331,4 +331,34 @@ class GeostaticErrorProbe final : public Probe<D> {
   bool vertical_;
 };
 
+// Normalised L2 error of a porous layer's vertical total stress sigma'_v - p_w (its stress less
+// the pore pressure a coupling interpolates to it) against a target, over the particles in a
+// box: after a surface load q, -q everywhere (Terzaghi).
+template <int D>
+class TotalStressErrorProbe final : public Probe<D> {
+ public:
+  TotalStressErrorProbe(std::string name, std::size_t layer, double target, const Vec<D>& lo,
+                        const Vec<D>& hi)
+      : Probe<D>(std::move(name)), layer_(layer), target_(target), lo_(lo), hi_(hi) {}
+  double sample(const World<D>& w) const override {
+    const auto& L = w.layers[layer_];
+    const auto& sigma = L.tensor("stress");
+    const auto& pore = L.scalar("pore_pressure");
+    double num = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      if (!inside_box<D>(L.x[i], lo_, hi_)) continue;
+      const double e = sigma[i](D - 1, D - 1) - pore[i] - target_;
+      num += e * e;
+      ++n;
+    }
+    return n > 0 ? std::sqrt(num / static_cast<double>(n)) / std::fabs(target_) : 0.0;
+  }
+
+ private:
+  std::size_t layer_;
+  double target_;
+  Vec<D> lo_, hi_;
+};
+
 }  // namespace geosph

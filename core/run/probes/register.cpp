@@ -239,6 +239,29 @@ void register_probes(ProbeRegistry<D>& r) {
                          "sigma_v or sigma_h")},
       "normalised L2 error of a layer's stress against sigma_v = -rho g (H - z), sigma_h = K0 "
       "sigma_v");
+  r.add(
+      "total_stress_error",
+      [](const Config& c, const World<D>& w) -> Ptr {
+        const auto layer = probe_layer(c, w);
+        const auto& L = w.layers[layer];
+        if (!L.has_tensor("stress") || !L.has_scalar("pore_pressure"))
+          c.fail("layer", "layer '" + c.string("layer") +
+                              "' carries no stress and pore pressure (a soil layer in a "
+                              "seepage coupling does)");
+        const double target = c.number("target");
+        if (target == 0.0) c.fail("target", "must not be zero (the error is relative to it)");
+        const Vec<D> lo =
+            c.vec<D>("min", Vec<D>::Constant(-std::numeric_limits<double>::infinity()));
+        const Vec<D> hi =
+            c.vec<D>("max", Vec<D>::Constant(std::numeric_limits<double>::infinity()));
+        return std::make_unique<TotalStressErrorProbe<D>>(c.string("name"), layer, target, lo, hi);
+      },
+      {{"target", "Pa", NAN, -1e300, 1e300, "the total vertical stress expected (-q)"},
+       ParamSpec::vector("min", "m", "D", "only the particles inside the box min..max",
+                         "the whole layer"),
+       ParamSpec::vector("max", "m", "D", "the box's other corner", "the whole layer")},
+      "normalised L2 error of a porous layer's total vertical stress sigma'_v - p_w against a "
+      "target");
 }
 
 template void register_probes<2>(ProbeRegistry<2>&);
