@@ -55,6 +55,21 @@ TEST(Probes, DisplacementOfTheLayerAndOfOneParticle) {
   EXPECT_EQ(one.sample(w), 0.0);
 }
 
+TEST(Probes, FieldMeanIsVolumeWeighted) {
+  auto w = slid_block(45.0, 0.3);
+  auto& L = w.layers[0];
+  // Half the particles at twice the volume: the mean weights them twice.
+  for (std::size_t i = 0; i < L.size(); ++i) {
+    L.scalar("plastic_strain")[i] = i % 2 == 0 ? 1.0 : 4.0;
+    L.rho[i] = i % 2 == 0 ? 0.5 : 1.0;
+  }
+  const Vec<2> inf = Vec<2>::Constant(std::numeric_limits<double>::infinity());
+  FieldMeanProbe<2> all("mean", 0, "plastic_strain", -inf, inf);
+  EXPECT_NEAR(all.sample(w), (2.0 * 1.0 + 1.0 * 4.0) / 3.0, 1e-12);
+  FieldMeanProbe<2> none("mean", 0, "plastic_strain", Vec<2>(5.0, 5.0), Vec<2>(6.0, 6.0));
+  EXPECT_EQ(none.sample(w), 0.0);
+}
+
 TEST(Probes, FieldMaximumOverABox) {
   const auto w = slid_block(45.0, 0.3);
   const Vec<2> inf = Vec<2>::Constant(std::numeric_limits<double>::infinity());

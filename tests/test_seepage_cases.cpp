@@ -123,39 +123,61 @@ double terzaghi_degree(double tv) {
   }
   return 1.0 - s;
 }
-}  // namespace
-
-// Terzaghi consolidation, the Morikawa & Asai set at dx = 0.02 m: U from the settlement within
-// 0.02 at Tv = 0.05, 0.197, 0.848 (Tv from the model's cv*, cases/consolidation/README.md), and
-// the pore pressure at five depths within 5 % of u0 (L2) of the isochrone, and sigma'_v - p_w
-// within 5 % (L2) of -q below the loaded row (REFERENCES 4 gives no figure for it: the
-// isochrones' 5 %).
-TEST(Consolidation, TerzaghiDegreeOfConsolidation) {
+struct Consolidation {
+  double tv, by_settlement, by_pressure, terzaghi, isochrone_l2, total_stress_l2;
+};
+// The Morikawa & Asai set at dx = 0.02 m, scored at Tv = 0.05, 0.197, 0.848 (Tv from the model's
+// cv*, cases/consolidation/README.md): U from the settlement and from the mean pore pressure, the
+// L2 error of the pore pressure at five depths against the isochrone (in u0), and the total
+// stress's normalised L2 error against -q below the loaded row.
+std::vector<Consolidation> terzaghi_scores() {
   const auto r = run("consolidation/consolidation.yaml",
                      {"particles.dx=0.02", "output.probe_interval=0.001"}, "terzaghi");
   const double e = 10e6, nu = 0.3, n = 0.3, k = 1e-3, gamma_w = 1000.0 * 9.81, q = 1e4;
   const double k_w = 1000.0 * 450.0 * 450.0;
   const double e_oed = e * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
   const double cv = k / (gamma_w * (1.0 / e_oed + n / k_w)), final_settlement = q / e_oed;
-  const auto& t = r.report.series.t;
-  const auto& settlement = r.report.series.of("settlement");
+  const auto& s = r.report.series;
   const std::vector<std::pair<std::string, double>> depths{
       {"p_z010", 0.1}, {"p_z025", 0.25}, {"p_z050", 0.5}, {"p_z075", 0.75}, {"p_z100", 0.995}};
+  std::vector<Consolidation> out;
   for (double tv : {0.05, 0.197, 0.848}) {
-    std::size_t k_at = 0;
-    while (k_at + 1 < t.size() && cv * t[k_at] < tv) ++k_at;
-    const double tv_at = cv * t[k_at];
-    EXPECT_NEAR(settlement[k_at] / final_settlement, terzaghi_degree(tv_at), 0.02) << "Tv " << tv;
+    std::size_t at = 0;
+    while (at + 1 < s.t.size() && cv * s.t[at] < tv) ++at;
+    const double tv_at = cv * s.t[at];
     double err2 = 0.0;
     for (const auto& [probe, z] : depths) {
-      const double du = r.report.series.of(probe)[k_at] / q - terzaghi_u(z, tv_at, 1.0);
+      const double du = s.of(probe)[at] / q - terzaghi_u(z, tv_at, 1.0);
       err2 += du * du;
     }
-    const double l2 = std::sqrt(err2 / depths.size());
-    EXPECT_LT(l2, 0.05) << "Tv " << tv;
-    EXPECT_LT(r.report.series.of("total_stress_error")[k_at], 0.05) << "Tv " << tv;
-    std::printf("Tv %.3f: U %.4f (Terzaghi %.4f), isochrone L2 %.4f, total stress L2 %.4f\n", tv_at,
-                settlement[k_at] / final_settlement, terzaghi_degree(tv_at), l2,
-                r.report.series.of("total_stress_error")[k_at]);
+    out.push_back({tv_at, s.of("settlement")[at] / final_settlement,
+                   1.0 - s.of("mean_pore_pressure")[at] / q, terzaghi_degree(tv_at),
+                   std::sqrt(err2 / depths.size()), s.of("total_stress_error")[at]});
+    const auto& c = out.back();
+    std::printf(
+        "Tv %.3f: U %.4f by settlement, %.4f by pore pressure (Terzaghi %.4f), isochrone L2 "
+        "%.4f, total stress L2 %.4f\n",
+        c.tv, c.by_settlement, c.by_pressure, c.terzaghi, c.isochrone_l2, c.total_stress_l2);
   }
+  return out;
+}
+}  // namespace
+
+// Terzaghi consolidation (REFERENCES 4): U from the settlement within 0.02 of Terzaghi's, the
+// isochrones within 5 % (L2), and sigma'_v - p_w within 5 % (L2) of -q (REFERENCES 4 gives no
+// figure for it: the isochrones' 5 %).
+TEST(Consolidation, TerzaghiDegreeOfConsolidation) {
+  for (const auto& c : terzaghi_scores()) {
+    EXPECT_NEAR(c.by_settlement, c.terzaghi, 0.02) << "Tv " << c.tv;
+    EXPECT_LT(c.isochrone_l2, 0.05) << "Tv " << c.tv;
+    EXPECT_LT(c.total_stress_l2, 0.05) << "Tv " << c.tv;
+  }
+}
+
+// Red: U from the mean pore pressure, held to the same 0.02, is 0.248 / 0.476 / 0.894 against
+// 0.255 / 0.501 / 0.900 here (dx = 0.01: +0.013 at 0.197, +0.028 at 0.848): the pore pressure
+// and the effective stress do not sum to -q exactly (docs/VALIDATION.md).
+TEST(Consolidation, DISABLED_DegreeOfConsolidationByPorePressure) {
+  for (const auto& c : terzaghi_scores())
+    EXPECT_NEAR(c.by_pressure, c.terzaghi, 0.02) << "Tv " << c.tv;
 }

@@ -70,3 +70,5 @@ probes:
   - {name: p_z100, model: pressure, layer: water, at: [0.03, 0.005]}
   # sigma'_v - p_w = -q below the loaded row (the surface row carries the traction itself)
   - {name: total_stress_error, model: total_stress_error, layer: soil, target: -10000, max: [0.06, 0.98]}
+  # U = 1 - mean / u0 by the pore pressure (the settlement gives it too)
+  - {name: mean_pore_pressure, model: field_mean, layer: soil, field: pore_pressure}

@@ -250,6 +250,32 @@ class FieldMaximumProbe final : public Probe<D> {
   Vec<D> lo_, hi_;
 };
 
+// Volume-weighted mean of a named scalar field over a layer or a box of it, sum V f / sum V with
+// V = m / rho (the mean pore pressure of a consolidating layer: U = 1 - mean / u0).
+template <int D>
+class FieldMeanProbe final : public Probe<D> {
+ public:
+  FieldMeanProbe(std::string name, std::size_t layer, std::string field, Vec<D> lo, Vec<D> hi)
+      : Probe<D>(std::move(name)), layer_(layer), field_(std::move(field)), lo_(lo), hi_(hi) {}
+  double sample(const World<D>& w) const override {
+    const auto& L = w.layers[layer_];
+    const auto& f = L.scalar(field_);
+    double sum = 0.0, volume = 0.0;
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      if (!inside_box<D>(L.x[i], lo_, hi_)) continue;
+      const double v = L.m[i] / L.rho[i];
+      sum += v * f[i];
+      volume += v;
+    }
+    return volume > 0.0 ? sum / volume : 0.0;
+  }
+
+ private:
+  std::size_t layer_;
+  std::string field_;
+  Vec<D> lo_, hi_;
+};
+
 // Darcy flux of a fluid layer through a box, q = mean of n v (the porosity n where the layer
 // carries it, 1 otherwise) along the vertical axis (upward positive), m/s.
 template <int D>

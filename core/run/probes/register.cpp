@@ -16,6 +16,41 @@ std::size_t probe_layer(const Config& c, const World<D>& w) {
 }
 }  // namespace
 
+namespace {
+// A named scalar field of a layer, and an optional box (field_maximum, field_mean).
+template <int D>
+struct FieldInBox {
+  std::size_t layer;
+  std::string field;
+  Vec<D> lo, hi;
+};
+
+template <int D>
+FieldInBox<D> field_in_box(const Config& c, const World<D>& w) {
+  const auto layer = probe_layer(c, w);
+  const std::string field = c.string("field");
+  const auto& L = w.layers[layer];
+  if (!L.has_scalar(field)) {
+    std::vector<std::string> names;
+    for (const auto& [n, f] : L.scalars()) names.push_back(n);
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    c.fail("field", "layer '" + c.string("layer") + "' has no scalar field '" + field + "'" +
+                        did_you_mean(field, names) + "; fields: " + list);
+  }
+  const Vec<D> lo = c.vec<D>("min", Vec<D>::Constant(-std::numeric_limits<double>::infinity()));
+  const Vec<D> hi = c.vec<D>("max", Vec<D>::Constant(std::numeric_limits<double>::infinity()));
+  return {layer, field, lo, hi};
+}
+
+inline std::vector<ParamSpec> field_in_box_params(const std::string& example) {
+  return {ParamSpec::word("field", "a named scalar field of the layer (" + example + ", ...)"),
+          ParamSpec::vector("min", "m", "D", "only the particles inside the box min..max",
+                            "the whole layer"),
+          ParamSpec::vector("max", "m", "D", "the box's other corner", "the whole layer")};
+}
+}  // namespace
+
 template <int D>
 void register_probes(ProbeRegistry<D>& r) {
   using Ptr = std::unique_ptr<Probe<D>>;
@@ -184,28 +219,20 @@ void register_probes(ProbeRegistry<D>& r) {
   r.add(
       "field_maximum",
       [](const Config& c, const World<D>& w) -> Ptr {
-        const auto layer = probe_layer(c, w);
-        const std::string field = c.string("field");
-        const auto& L = w.layers[layer];
-        if (!L.has_scalar(field)) {
-          std::vector<std::string> names;
-          for (const auto& [n, f] : L.scalars()) names.push_back(n);
-          std::string list;
-          for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-          c.fail("field", "layer '" + c.string("layer") + "' has no scalar field '" + field + "'" +
-                              did_you_mean(field, names) + "; fields: " + list);
-        }
-        const Vec<D> lo =
-            c.vec<D>("min", Vec<D>::Constant(-std::numeric_limits<double>::infinity()));
-        const Vec<D> hi =
-            c.vec<D>("max", Vec<D>::Constant(std::numeric_limits<double>::infinity()));
-        return std::make_unique<FieldMaximumProbe<D>>(c.string("name"), layer, field, lo, hi);
+        const FieldInBox<D> f = field_in_box(c, w);
+        return std::make_unique<FieldMaximumProbe<D>>(c.string("name"), f.layer, f.field, f.lo,
+                                                      f.hi);
       },
-      {ParamSpec::word("field", "a named scalar field of the layer (plastic_strain, ...)"),
-       ParamSpec::vector("min", "m", "D", "only the particles inside the box min..max",
-                         "the whole layer"),
-       ParamSpec::vector("max", "m", "D", "the box's other corner", "the whole layer")},
+      field_in_box_params("plastic_strain"),
       "largest value of a scalar field over a layer or a box of it");
+  r.add(
+      "field_mean",
+      [](const Config& c, const World<D>& w) -> Ptr {
+        const FieldInBox<D> f = field_in_box(c, w);
+        return std::make_unique<FieldMeanProbe<D>>(c.string("name"), f.layer, f.field, f.lo, f.hi);
+      },
+      field_in_box_params("pore_pressure"),
+      "volume-weighted mean (m / rho) of a scalar field over a layer or a box of it");
   r.add(
       "darcy_flux",
       [](const Config& c, const World<D>& w) -> Ptr {
