@@ -474,9 +474,9 @@ void SoilPhase<D>::rates(World<D>& w) {
         walls.push_back({{wall.layer, &W}, NoSlip{&dest, stress, nullptr}});
         break;
       case WallContact::Slip::free_slip:
-        walls.push_back({{wall.layer, &W},
-                         FreeSlip{&dest, stress, &W.vector("normal"), 0.0,
-                                  &W.vector(kSlipVelocity)}});
+        walls.push_back(
+            {{wall.layer, &W},
+             FreeSlip{&dest, stress, &W.vector("normal"), 0.0, &W.vector(kSlipVelocity)}});
         break;
       case WallContact::Slip::frictional:
         walls.push_back(
