@@ -4,6 +4,7 @@
 // beta > phi_wall and stays when beta < phi_wall.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -114,4 +115,30 @@ TEST(SoilWall, FreeSlipHoldsNoShear) {
 TEST(SoilWall, NoSlipHoldsTheBlock) {
   auto fixed = build(block_case(30.0, "no_slip", "k0"));
   EXPECT_LT(std::fabs(sliding_acceleration(*fixed, 0.05, 0.2)), 0.01 * kG * 0.5);
+}
+
+// A stress-free elastic column between free-slip walls on a free-slip base under a tiny tilted
+// gravity stays put: the old free-slip wall (the soil's shear copied, the wall moving with each
+// particle along it) did work on the soil: 2.2 mm at 0.04 s, 1.7 m at 0.06 s.
+TEST(SoilWall, StressFreeColumnBetweenFreeSlipWallsStands) {
+  auto cs = build(R"(name: column
+particles: {dx: 0.01}
+gravity: [1.0e-4, -1.0e-4]
+time: {end: 0.05}
+phases:
+  - {name: soil, model: soil, density: 1855, initial_stress: {model: none},
+     artificial_stress: {epsilon: 0},
+     law: {model: linear_elastic, young_modulus: 1.0e7, poisson_ratio: 0.3},
+     blocks: [{min: [0, 0], max: [0.06, 0.3]}]}
+walls:
+  - {name: base, holds: [soil], slip: free_slip, block: {min: [-0.03, -0.03], max: [0.09, 0.0], normal: [0, 1]}}
+  - {name: left, holds: [soil], slip: free_slip, block: {min: [-0.03, 0.0], max: [0.0, 0.33], normal: [1, 0]}}
+  - {name: right, holds: [soil], slip: free_slip, block: {min: [0.06, 0.0], max: [0.09, 0.33], normal: [-1, 0]}}
+)");
+  auto& w = cs->sim.world;
+  while (w.t < 0.05) cs->sim.step();
+  const auto& L = w.layers[w.layer_index("soil")];
+  double largest = 0.0;
+  for (const auto& u : L.vector("displacement")) largest = std::max(largest, u.norm());
+  EXPECT_LT(largest, 1e-6);
 }
