@@ -1,10 +1,10 @@
 // Dummy-particle wall for a layer with a stress tensor (soil): each wall particle takes the
 // Shepard-weighted stress of the soil on its side plus the overburden over the gap,
 // sigma_w = (sum sigma_f W - (g . sum rho_f (x_w - x_f) W) I) / sum W, at rest (v = 0). A
-// free-slip wall also takes the mirror image of the soil's Shepard velocity,
-// v_slip = (I - 2 n n^T) sum v_f W / sum W: the tangential motion carries on into the wall and
-// the normal one turns over, so the wall rows continue the strain rate along the wall and pass
-// none across it.
+// free-slip wall is the mirror image of the soil beside it: with M = I - 2 n n^T, its stress is
+// M sigma_w M (the shear on the wall plane odd, so it passes none) and its velocity
+// v_slip = M sum v_f W / sum W (the tangential motion carries on into the wall, the normal one
+// turns over), so the wall rows continue the strain rate along the wall and pass none across it.
 #pragma once
 
 #include "core/pair_loop.hpp"
@@ -16,9 +16,8 @@ namespace geosph {
 template <int D>
 class StressWall final : public Component<D> {
  public:
-  StressWall(std::string name, std::size_t wall_layer, std::size_t soil_layer,
-             bool slip_velocity = false)
-      : name_(std::move(name)), wall_(wall_layer), soil_(soil_layer), slip_(slip_velocity) {}
+  StressWall(std::string name, std::size_t wall_layer, std::size_t soil_layer, bool mirror = false)
+      : name_(std::move(name)), wall_(wall_layer), soil_(soil_layer), slip_(mirror) {}
   std::string name() const override { return name_; }
 
   std::vector<Stage<D>> stages(const World<D>& w) override {
@@ -69,8 +68,12 @@ class StressWall final : public Component<D> {
       stress[i] = acc.w > 0.0 ? Mat3((acc.sw - gravity.dot(acc.rho_x) * Mat3::Identity()) / acc.w)
                               : Mat3::Zero();
       if (!slip_velocity) return;
+      const Vec<D>& n = normal[i];
+      Mat3 mirror = Mat3::Identity();
+      mirror.template topLeftCorner<D, D>() -= 2.0 * n * n.transpose();
+      stress[i] = mirror * stress[i] * mirror;
       const Vec<D> v = acc.w > 0.0 ? Vec<D>(acc.v / acc.w) : Vec<D>::Zero();
-      (*slip_velocity)[i] = v - 2.0 * v.dot(normal[i]) * normal[i];
+      (*slip_velocity)[i] = v - 2.0 * v.dot(n) * n;
     }
   };
   std::string name_;

@@ -140,7 +140,7 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     rates_stage.from(me, {"x", "v", "m", "rho", "stress", "artificial_stress"});
     for (const auto& wall : walls_) {
       std::vector<std::string> at_wall{"x", "v", "m", "rho", "stress"};
-      if (wall.contact.slip != WallContact::Slip::no_slip) at_wall.push_back("normal");
+      if (wall.contact.slip == WallContact::Slip::frictional) at_wall.push_back("normal");
       if (wall.contact.slip == WallContact::Slip::free_slip) at_wall.push_back(kSlipVelocity);
       rates_stage.from(w.layers[wall.layer].name(), at_wall);
     }
@@ -365,8 +365,8 @@ struct SoilRates {
 };
 
 // The soil's sources by kind: the soil itself (artificial stress between soil particles), a
-// no-slip stress wall, a free-slip one (a mirror: the wall's stress reflected in its plane, its
-// velocity the mirrored soil velocity; a wall that copied the soil's shear and moved with each
+// no-slip stress wall, a free-slip one (a mirror: its stress and velocity are the soil's reflected
+// in its plane, boundaries/stress_wall.hpp; a wall that copied the soil's shear and moved with each
 // particle did work on the sliding soil and grew a zero-stress column into a blow-up), a
 // frictional one (the shear traction on the wall plane limited; moving with the particle along
 // the wall where it is).
@@ -376,9 +376,9 @@ template <int D, SoilSource Kind>
 struct SoilPairs {
   using MatD = Eigen::Matrix<double, D, D>;
   const SoilRates<D>* r;
-  const std::vector<Mat3>* stress;    // the source's stress
-  const std::vector<Vec<D>>* normal;  // a free-slip or frictional wall's normals; else null
-  double friction = 0.0;              // a frictional wall's tan(phi_wall)
+  const std::vector<Mat3>* stress;                     // the source's stress
+  const std::vector<Vec<D>>* normal;                   // a frictional wall's normals; else null
+  double friction = 0.0;                               // a frictional wall's tan(phi_wall)
   const std::vector<Vec<D>>* slip_velocity = nullptr;  // a free-slip wall's; else null
 
   void interact(typename SoilRates<D>::Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
@@ -388,12 +388,7 @@ struct SoilPairs {
     const auto& sigma_j = *stress;
     MatD stress_j = sigma_j[j].template topLeftCorner<D, D>();
     Vec<D> vj = o.v[j];
-    if constexpr (Kind == SoilSource::free_slip_wall) {
-      const Vec<D> n = (*normal)[j];
-      const MatD mirror = MatD::Identity() - 2.0 * n * n.transpose();
-      stress_j = mirror * stress_j * mirror;
-      vj = (*slip_velocity)[j];
-    }
+    if constexpr (Kind == SoilSource::free_slip_wall) vj = (*slip_velocity)[j];
     if constexpr (Kind == SoilSource::frictional_wall) {
       const Vec<D> n = (*normal)[j];
       if (n.squaredNorm() > 0.0 &&
@@ -475,8 +470,7 @@ void SoilPhase<D>::rates(World<D>& w) {
         break;
       case WallContact::Slip::free_slip:
         walls.push_back(
-            {{wall.layer, &W},
-             FreeSlip{&dest, stress, &W.vector("normal"), 0.0, &W.vector(kSlipVelocity)}});
+            {{wall.layer, &W}, FreeSlip{&dest, stress, nullptr, 0.0, &W.vector(kSlipVelocity)}});
         break;
       case WallContact::Slip::frictional:
         walls.push_back(
