@@ -1,6 +1,5 @@
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "boundaries/dummy_wall.hpp"
 #include "boundaries/load_model.hpp"

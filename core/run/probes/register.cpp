@@ -14,9 +14,21 @@ std::size_t probe_layer(const Config& c, const World<D>& w) {
   }
   return w.layer_index(name);
 }
-}  // namespace
 
-namespace {
+// An optional box min..max (the whole space when absent); with_optional_box appends its keys.
+template <int D>
+std::pair<Vec<D>, Vec<D>> optional_box(const Config& c) {
+  const double inf = std::numeric_limits<double>::infinity();
+  return {c.vec<D>("min", Vec<D>::Constant(-inf)), c.vec<D>("max", Vec<D>::Constant(inf))};
+}
+
+inline std::vector<ParamSpec> with_optional_box(std::vector<ParamSpec> params) {
+  params.push_back(ParamSpec::vector("min", "m", "D", "only the particles inside the box min..max",
+                                     "the whole layer"));
+  params.push_back(ParamSpec::vector("max", "m", "D", "the box's other corner", "the whole layer"));
+  return params;
+}
+
 // A named scalar field of a layer, and an optional box (field_maximum, field_mean).
 template <int D>
 struct FieldInBox {
@@ -38,16 +50,13 @@ FieldInBox<D> field_in_box(const Config& c, const World<D>& w) {
     c.fail("field", "layer '" + c.string("layer") + "' has no scalar field '" + field + "'" +
                         did_you_mean(field, names) + "; fields: " + list);
   }
-  const Vec<D> lo = c.vec<D>("min", Vec<D>::Constant(-std::numeric_limits<double>::infinity()));
-  const Vec<D> hi = c.vec<D>("max", Vec<D>::Constant(std::numeric_limits<double>::infinity()));
+  const auto [lo, hi] = optional_box<D>(c);
   return {layer, field, lo, hi};
 }
 
 inline std::vector<ParamSpec> field_in_box_params(const std::string& example) {
-  return {ParamSpec::word("field", "a named scalar field of the layer (" + example + ", ...)"),
-          ParamSpec::vector("min", "m", "D", "only the particles inside the box min..max",
-                            "the whole layer"),
-          ParamSpec::vector("max", "m", "D", "the box's other corner", "the whole layer")};
+  return with_optional_box(
+      {ParamSpec::word("field", "a named scalar field of the layer (" + example + ", ...)")});
 }
 }  // namespace
 
@@ -277,16 +286,11 @@ void register_probes(ProbeRegistry<D>& r) {
                               "seepage coupling does)");
         const double target = c.number("target");
         if (target == 0.0) c.fail("target", "must not be zero (the error is relative to it)");
-        const Vec<D> lo =
-            c.vec<D>("min", Vec<D>::Constant(-std::numeric_limits<double>::infinity()));
-        const Vec<D> hi =
-            c.vec<D>("max", Vec<D>::Constant(std::numeric_limits<double>::infinity()));
+        const auto [lo, hi] = optional_box<D>(c);
         return std::make_unique<TotalStressErrorProbe<D>>(c.string("name"), layer, target, lo, hi);
       },
-      {{"target", "Pa", NAN, -1e300, 1e300, "the total vertical stress expected (-q)"},
-       ParamSpec::vector("min", "m", "D", "only the particles inside the box min..max",
-                         "the whole layer"),
-       ParamSpec::vector("max", "m", "D", "the box's other corner", "the whole layer")},
+      with_optional_box(
+          {{"target", "Pa", NAN, -1e300, 1e300, "the total vertical stress expected (-q)"}}),
       "normalised L2 error of a porous layer's total vertical stress sigma'_v - p_w against a "
       "target");
 }
