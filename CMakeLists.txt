@@ -14,6 +14,7 @@ option(GEOSPH_OPENMP "Threads with OpenMP" ON)
 option(GEOSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GEOSPH_WERROR "Treat warnings as errors" ON)
 option(GEOSPH_TESTS "Build the GoogleTest suite" ON)
+option(GEOSPH_LONG_TESTS "Build the benchmarks too long for CI (ctest -L long)" OFF)
 option(GEOSPH_FUZZ "Build the libFuzzer target for the case loader (clang)" OFF)
 option(GEOSPH_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 

@@ -17,6 +17,11 @@ void register_phases(PhaseRegistry<D>& r) {
        {"viscosity.beta", "-", 0.0, 0.0, 1e300, "Monaghan artificial viscosity, quadratic"},
        {"xsph", "-", 0.001, 0.0, 1.0, "XSPH epsilon"},
        {"density_diffusion", "-", 0.1, 0.0, 1.0, "delta-SPH coefficient (0: off)"},
+       ParamSpec::choice("density_diffusion_gradient", {"hydrostatic", "renormalised"},
+                         "hydrostatic",
+                         "what the diffusion leaves alone: rho0 g / c0^2 (Molteni & Colagrossi) or "
+                         "the renormalised local gradient (Antuono et al. 2010: no numerical "
+                         "seepage in pore water)"),
        ParamSpec::choice("wall_slip", {"no_slip", "free_slip"}, "no_slip", "at dummy walls"),
        ParamSpec::choice("initial_pressure", {"hydrostatic", "none"}, "hydrostatic",
                          "hydrostatic: the density of the pressure below the block's top"),

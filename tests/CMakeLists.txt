@@ -29,6 +29,9 @@ geosph_test(test_linear_elastic unit)
 geosph_test(test_drucker_prager unit)
 geosph_test(test_soil_cases verification)
 geosph_test(test_seepage_cases verification)
+if(GEOSPH_LONG_TESTS)
+  geosph_test(test_long_cases long)
+endif()
 
 # Plugins: a law that is not built in (von Mises) as a library loaded from a case, and a library
 # without the entry point. They link nothing of geosph: the test executable exports its symbols.
@@ -59,3 +62,4 @@ geosph_test(test_integrator unit)
 geosph_test(test_particle_changes unit)
 geosph_test(test_seepage_coupling unit)
 geosph_test(test_water_pairs unit)
+geosph_test(test_density_gradient unit)

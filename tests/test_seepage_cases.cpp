@@ -10,8 +10,10 @@
 #include <vector>
 
 #include "tests/case_runner.hpp"
+#include "tests/consolidation_scores.hpp"
 
 using namespace geosph;
+using testing_support::terzaghi_scores;
 
 namespace {
 CaseOutcome run(const std::string& rel, std::vector<std::string> overrides,
@@ -103,65 +105,6 @@ TEST(SubmergedSoil3D, PorePressureAndEffectiveStressAtRest) {
   EXPECT_LT(r.results.at("max_sigma_v_error"), 0.1);
   EXPECT_NEAR(r.results.at("mudline"), 0.3, 1e-3);
 }
-
-namespace {
-// Terzaghi's excess pore pressure u/u0 at depth z below the drained top, and the degree of
-// consolidation U (REFERENCES 4), H the drainage path.
-double terzaghi_u(double z, double tv, double h) {
-  double s = 0.0;
-  for (int m = 0; m < 200; ++m) {
-    const double big_m = std::numbers::pi * (2 * m + 1) / 2.0;
-    s += 2.0 / big_m * std::sin(big_m * z / h) * std::exp(-big_m * big_m * tv);
-  }
-  return s;
-}
-double terzaghi_degree(double tv) {
-  double s = 0.0;
-  for (int m = 0; m < 200; ++m) {
-    const double big_m = std::numbers::pi * (2 * m + 1) / 2.0;
-    s += 2.0 / (big_m * big_m) * std::exp(-big_m * big_m * tv);
-  }
-  return 1.0 - s;
-}
-struct Consolidation {
-  double tv, by_settlement, by_pressure, terzaghi, isochrone_l2, total_stress_l2;
-};
-// The Morikawa & Asai set at dx = 0.02 m, scored at Tv = 0.05, 0.197, 0.848 (Tv from the model's
-// cv*, cases/consolidation/README.md): U from the settlement and from the mean pore pressure, the
-// L2 error of the pore pressure at five depths against the isochrone (in u0), and the total
-// stress's normalised L2 error against -q below the loaded row.
-std::vector<Consolidation> terzaghi_scores() {
-  const auto r = run("consolidation/consolidation.yaml",
-                     {"particles.dx=0.02", "output.probe_interval=0.001"}, "terzaghi");
-  const double e = 10e6, nu = 0.3, n = 0.3, k = 1e-3, gamma_w = 1000.0 * 9.81, q = 1e4;
-  const double k_w = 1000.0 * 450.0 * 450.0;
-  const double e_oed = e * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
-  const double cv = k / (gamma_w * (1.0 / e_oed + n / k_w)), final_settlement = q / e_oed;
-  const auto& s = r.report.series;
-  const std::vector<std::pair<std::string, double>> depths{
-      {"p_z010", 0.1}, {"p_z025", 0.25}, {"p_z050", 0.5}, {"p_z075", 0.75}, {"p_z100", 0.995}};
-  std::vector<Consolidation> out;
-  for (double tv : {0.05, 0.197, 0.848}) {
-    std::size_t at = 0;
-    while (at + 1 < s.t.size() && cv * s.t[at] < tv) ++at;
-    const double tv_at = cv * s.t[at];
-    double err2 = 0.0;
-    for (const auto& [probe, z] : depths) {
-      const double du = s.of(probe)[at] / q - terzaghi_u(z, tv_at, 1.0);
-      err2 += du * du;
-    }
-    out.push_back({tv_at, s.of("settlement")[at] / final_settlement,
-                   1.0 - s.of("mean_pore_pressure")[at] / q, terzaghi_degree(tv_at),
-                   std::sqrt(err2 / depths.size()), s.of("total_stress_error")[at]});
-    const auto& c = out.back();
-    std::printf(
-        "Tv %.3f: U %.4f by settlement, %.4f by pore pressure (Terzaghi %.4f), isochrone L2 "
-        "%.4f, total stress L2 %.4f\n",
-        c.tv, c.by_settlement, c.by_pressure, c.terzaghi, c.isochrone_l2, c.total_stress_l2);
-  }
-  return out;
-}
-}  // namespace
 
 // Terzaghi consolidation (REFERENCES 4): U from the settlement within 0.02 of Terzaghi's, the
 // isochrones within 5 % (L2), and sigma'_v - p_w within 5 % (L2) of -q (REFERENCES 4 gives no

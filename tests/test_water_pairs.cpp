@@ -27,7 +27,8 @@ struct TwoParticles {
     return {xij, r, kernel.w(r), xij * kernel.dw_over_r(r)};
   }
   WaterPairContext<2> context() const {
-    return {&L, &prm, L.scalar(kPorosity).data(), Vec<2>(0, -9.81), 0.13, 20.0, 1000.0};
+    const Vec<2> g(0, -9.81);
+    return {&L, &prm, L.scalar(kPorosity).data(), nullptr, g, 0.13, 20.0, 1000.0};
   }
   template <class Pairs>
   WaterAcc<2> on(std::size_t i, const Pairs& pairs) const {

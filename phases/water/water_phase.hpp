@@ -1,5 +1,6 @@
 // Weakly compressible water (seed paper): continuity, momentum with pressure, Monaghan artificial
-// viscosity and gravity, XSPH, optional delta-SPH density diffusion with a hydrostatic correction.
+// viscosity and gravity, XSPH, optional delta-SPH density diffusion less the part a linear density
+// field carries: the hydrostatic one (Molteni & Colagrossi) or the renormalised gradient (Antuono).
 // Pore water (a seepage coupling with a soil layer): particles carry the partial density
 // n rho_w, the equation of state takes the intrinsic rho_w = rho / n with the porosity n that the
 // coupling interpolates from the soil, and the pressure term is -(1/rho_w,i) sum_j V_j (p_i + p_j)
@@ -23,6 +24,7 @@
 #include "core/simulation.hpp"
 #include "core/stability.hpp"
 #include "core/world.hpp"
+#include "phases/water/density_gradient.hpp"
 
 namespace geosph {
 
@@ -31,8 +33,11 @@ struct WaterParameters {
   double beta = 0.0;               // artificial viscosity, quadratic term
   double xsph = 0.001;             // XSPH epsilon (seed paper)
   double density_diffusion = 0.0;  // delta-SPH coefficient; 0 = off
-  bool wall_no_slip = true;        // artificial viscosity acts against dummy walls too
-  bool hydrostatic_start = true;   // initial density from the hydrostatic pressure below the top
+  // What the diffusion leaves alone: the hydrostatic density gradient, or the local renormalised
+  // one (no numerical seepage down a pore-pressure gradient; one more water-water loop).
+  bool renormalised_diffusion = false;
+  bool wall_no_slip = true;       // artificial viscosity acts against dummy walls too
+  bool hydrostatic_start = true;  // initial density from the hydrostatic pressure below the top
 };
 
 template <int D>
@@ -86,6 +91,20 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
                    fields_of(me, own),
                    fields_of(me, {"p"}),
                    [this](World<D>& world) { pressure(world); }});
+    if (renormalised()) {
+      Stage<D> gradient{"water density gradient, renormalised (delta-SPH)",
+                        me,
+                        {},
+                        {},
+                        fields_of(me, own),
+                        {me + "." + kDensityGradient},  // kept by the phase, a step's scratch
+                        [this](World<D>& world) { density_gradient(world); }};
+      std::vector<std::string> at_water{"x", "m", "rho"};
+      if (porous_) at_water.push_back(kPorosity);
+      gradient.from(me, at_water);
+      out.push_back(std::move(gradient));
+      own.push_back(kDensityGradient);
+    }
     Stage<D> rates_stage{"water rates: continuity, momentum, XSPH",
                          me,
                          {},
@@ -95,6 +114,7 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
                          [this](World<D>& world) { rates(world); }};
     std::vector<std::string> at_water{"x", "v", "m", "rho", "p"};
     if (porous_) at_water.push_back(kPorosity);
+    if (renormalised()) at_water.push_back(kDensityGradient);
     rates_stage.from(me, at_water);
     for (std::size_t k : dummy_walls_)
       rates_stage.from(w.layers[k].name(), {"x", "v", "m", "rho", "p"});
@@ -120,6 +140,13 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
 
   void rates(World<D>& w);
 
+  void density_gradient(World<D>& w) {
+    auto& L = w.layers[layer_];
+    density_gradient_.resize(L.size());
+    renormalised_density_gradient<D>(w, layer_, porous_ ? L.scalar(kPorosity).data() : nullptr,
+                                     density_gradient_, hydrostatic_gradient(w));
+  }
+
   double max_dt(const World<D>& w) const override {
     const auto& L = w.layers[layer_];
     const auto [v_max, a_max] = max_speed_and_acceleration(L);
@@ -134,6 +161,14 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
   }
 
  private:
+  bool renormalised() const {
+    return params_.density_diffusion > 0.0 && params_.renormalised_diffusion;
+  }
+  // grad rho of water at rest: rho0 g / c0^2.
+  Vec<D> hydrostatic_gradient(const World<D>& w) const {
+    const double c0 = eos_->reference_sound_speed();
+    return eos_->reference_density() * w.gravity / (c0 * c0);
+  }
   // Weakly compressible water stays within a few per cent of rho0; far outside, the run has
   // blown up and the message says where.
   void check_density(const World<D>& w, const ParticleSet<D>& L,
@@ -160,7 +195,8 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
   std::vector<RepulsiveWall> repulsive_;
   double c_max_ = 0.0;
   bool porous_ = false;
-  std::vector<double> intrinsic_;  // rho / n of pore water, step scratch
+  std::vector<double> intrinsic_;         // rho / n of pore water, step scratch
+  std::vector<Vec<D>> density_gradient_;  // renormalised delta-SPH, step scratch
 };
 
 // The water rates at one particle: what each source kind adds up, and the update.
@@ -189,10 +225,22 @@ template <int D>
 struct WaterPairContext {
   const ParticleSet<D>* self;
   const WaterParameters* prm;
-  const double* porosity;  // pore water: the layer's porosity; else null
+  const double* porosity;          // pore water: the layer's porosity; else null
+  const Vec<D>* density_gradient;  // renormalised delta-SPH: the layer's; else null
   Vec<D> gravity;
   double h, c0, rho0;
 };
+
+// 2 (rho_j - rho_i) less what a linear field of the gradient left alone gives over x_ji.
+template <int D>
+inline double diffused_difference(const WaterPairContext<D>& c, std::size_t i, std::uint32_t j,
+                                  double rho_i, double rho_j, const Pair<D>& pr) {
+  if (c.density_gradient)
+    return 2.0 * (rho_j - rho_i) + (c.density_gradient[i] + c.density_gradient[j]).dot(pr.xij);
+  // rho^H_ji = -rho0 g.x_ij / c0^2
+  const double hydro = -c.rho0 * c.gravity.dot(pr.xij) / (c.c0 * c.c0);
+  return 2.0 * (rho_j - rho_i - hydro);
+}
 
 // Free water from water (Fluid: XSPH and density diffusion too) or from a dummy wall.
 template <int D, bool Fluid>
@@ -217,9 +265,8 @@ struct FreeWaterPairs {
     if constexpr (Fluid) {
       acc.shift -= prm.xsph * mj / (0.5 * (rho_i + rho_j)) * pr.w * vij;
       if (prm.density_diffusion > 0.0) {
-        // psi_ij = 2 (rho_j - rho_i - rho^H_ji) x_ji / r^2, rho^H_ji = -rho0 g.x_ij / c0^2.
-        const double hydro = -c.rho0 * c.gravity.dot(pr.xij) / (c.c0 * c.c0);
-        const double psi = 2.0 * (rho_j - rho_i - hydro) / (pr.r * pr.r);
+        // psi_ij = (2 (rho_j - rho_i) - (G_i + G_j).x_ji) / r^2, G the gradient left alone.
+        const double psi = diffused_difference(c, i, j, rho_i, rho_j, pr) / (pr.r * pr.r);
         acc.drho +=
             prm.density_diffusion * c.h * c.c0 * psi * (-pr.xij.dot(pr.grad_w)) * mj / rho_j;
       }
@@ -253,8 +300,7 @@ struct PoreWaterPairs {
       acc.shift -= prm.xsph * vol_j * pr.w * vij;
       if (prm.density_diffusion > 0.0) {
         // On the intrinsic density, so that the step in n at a mudline is not diffused.
-        const double hydro = -c.rho0 * c.gravity.dot(pr.xij) / (c.c0 * c.c0);
-        const double psi = 2.0 * (rho_wj - rho_wi - hydro) / (pr.r * pr.r);
+        const double psi = diffused_difference(c, i, j, rho_wi, rho_wj, pr) / (pr.r * pr.r);
         acc.drho +=
             n_i * prm.density_diffusion * c.h * c.c0 * psi * (-pr.xij.dot(pr.grad_w)) * vol_j;
       }
@@ -283,6 +329,7 @@ void WaterPhase<D>::rates(World<D>& w) {
   const WaterPairContext<D> c{&L,
                               &params_,
                               porous_ ? L.scalar(kPorosity).data() : nullptr,
+                              renormalised() ? density_gradient_.data() : nullptr,
                               w.gravity,
                               kernel_h(w.kernel),
                               eos_->reference_sound_speed(),
