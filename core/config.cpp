@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "core/suggest.hpp"
@@ -78,17 +80,46 @@ std::size_t list_item(const YAML::Node& list, const std::string& part, const std
 }
 }  // namespace
 
+namespace {
+std::string at(const std::string& name, const YAML::Mark& m) {
+  return name + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+}
+// YAML takes the first of two equal keys without a word; a case that gives one twice is an error.
+void refuse_duplicate_keys(const YAML::Node& n, const std::string& name, const std::string& path) {
+  if (n.IsSequence()) {
+    for (std::size_t k = 0; k < n.size(); ++k)
+      refuse_duplicate_keys(n[k], name, path + (path.empty() ? "" : ".") + std::to_string(k));
+  } else if (n.IsMap()) {
+    std::map<std::string, YAML::Mark> seen;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string key = it->first.IsScalar() ? it->first.Scalar() : "";
+      const std::string dotted = path + (path.empty() ? "" : ".") + key;
+      const auto [first, fresh] = seen.emplace(key, it->first.Mark());
+      if (!fresh)
+        throw ConfigError(at(name, it->first.Mark()) + ": key '" + dotted +
+                          "' is given twice (first at line " +
+                          std::to_string(first->second.line + 1) + ")");
+      refuse_duplicate_keys(it->second, name, dotted);
+    }
+  }
+}
+}  // namespace
+
 Config Config::load_string(const std::string& text, const std::string& name,
                            const std::vector<std::string>& overrides) {
   auto origin = std::make_shared<ConfigOrigin>();
   origin->file = name;
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
+    if (documents.size() > 1)
+      throw ConfigError(at(name, documents[1].Mark()) +
+                        ": a second YAML document (after '---'): a case file holds one case");
+    if (!documents.empty()) root = documents[0];
   } catch (const YAML::ParserException& e) {
-    throw ConfigError(name + ":" + std::to_string(e.mark.line + 1) + ":" +
-                      std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+    throw ConfigError(at(name, e.mark) + ": YAML syntax error: " + e.msg);
   }
+  refuse_duplicate_keys(root, name, "");
   if (!root.IsMap())
     throw ConfigError(name + ":1:1: a case file must be a mapping of keys (name:, water:, ...)");
   Config c(root, "", origin);
@@ -142,6 +173,16 @@ Config Config::load_string(const std::string& text, const std::string& name,
 }
 
 Config Config::load_file(const std::string& file, const std::vector<std::string>& overrides) {
+  // Not a device, a FIFO or a folder: reading one would block or never end.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto status = fs::status(file, ec);
+  if (ec || !fs::exists(status)) throw ConfigError(file + ": cannot open the case file");
+  if (!fs::is_regular_file(status))
+    throw ConfigError(file + ": the case is not a regular file (a device, FIFO or folder)");
+  constexpr std::uintmax_t largest = 16u << 20;
+  if (fs::file_size(file, ec) > largest)
+    throw ConfigError(file + ": the case file is larger than 16 MiB; a case is a page of YAML");
   std::ifstream in(file);
   if (!in) throw ConfigError(file + ": cannot open the case file");
   std::stringstream ss;

@@ -55,6 +55,34 @@ TEST(Outputs, RunWritesParaViewHdf5ProbesAndSummary) {
   EXPECT_NE(resolved.find("time.sort_interval: 25  # default"), std::string::npos) << resolved;
 }
 
+// Output times are counted on the grid k * interval, and an interval the run cannot pass (below
+// ulp(t)) still moves on; an interval asked for below the time step is an input error naming
+// the key, a default one is raised to the step.
+TEST(Outputs, IntervalsAreCountedAndNotBelowTheTimeStep) {
+  EXPECT_DOUBLE_EQ(next_multiple(0.3, 0.1), 0.4);
+  EXPECT_DOUBLE_EQ(next_multiple(0.35, 0.1), 0.4);
+  EXPECT_DOUBLE_EQ(next_multiple(1000.0, 0.001), 1000.001);
+  EXPECT_GT(next_multiple(0.01, 1e-300), 0.01);
+  CaseRequest rq;
+  rq.file = sheet_pile;
+  rq.out_dir = (fs::path(testing::TempDir()) / "geosph_intervals").string();
+  rq.quiet = true;
+  for (const std::string key : {"frame_interval", "probe_interval", "checkpoint_interval"}) {
+    rq.overrides = {"particles.dx=0.04", "time.end=0.01", "output." + key + "=1e-17"};
+    try {
+      run_case(rq);
+      ADD_FAILURE() << key << " below the time step was taken";
+    } catch (const ConfigError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("--set output." + key), std::string::npos) << what;
+      EXPECT_NE(what.find("below the time step"), std::string::npos) << what;
+    }
+  }
+  rq.overrides = {"particles.dx=0.04", "time.end=1e-4"};  // default intervals of 2e-6 s and less
+  const auto r = run_case(rq);
+  EXPECT_EQ(r.report.series.t.size(), r.report.steps + 1);  // a probe row every step
+}
+
 TEST(Outputs, ResultsDoNotDependOnTheThreadCount) {
   auto final_state = [](int threads) {
     CaseRequest rq;
@@ -89,6 +117,11 @@ TEST(CommandLine, ExitCodesAndMessages) {
   EXPECT_EQ(run("run"), 2);
   EXPECT_EQ(run("frobnicate"), 2);
   EXPECT_EQ(run("run " + sheet_pile + " --threads zero"), 2);
+  EXPECT_EQ(run("run " + sheet_pile + " --threads 1.5"), 2);  // not taken as 1
+  EXPECT_EQ(run("run " + sheet_pile + " --threads 10000"), 2);
+  EXPECT_NE(read(log).find("from 1 to 4096, got '10000'"), std::string::npos) << read(log);
+  EXPECT_EQ(run("check /dev/zero"), 2);  // read to the end of memory before
+  EXPECT_NE(read(log).find("/dev/zero: the case is not a regular file"), std::string::npos);
   EXPECT_EQ(run("run /nonexistent.yaml"), 2);
   EXPECT_NE(read(log).find("/nonexistent.yaml: cannot open the case file"), std::string::npos);
   const std::string out = (fs::path(testing::TempDir()) / "geosph_cli_run").string();

@@ -317,6 +317,10 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       oc.number("probe_interval", cs->options.frame_interval / 10, Range::positive());
   cs->options.checkpoint_interval =
       oc.number("checkpoint_interval", cs->options.end_time / 10, Range::non_negative());
+  for (auto [key, at] : {std::pair{"frame_interval", &cs->options.frame_interval_at},
+                         std::pair{"probe_interval", &cs->options.probe_interval_at},
+                         std::pair{"checkpoint_interval", &cs->options.checkpoint_interval_at}})
+    if (oc.has(key)) *at = oc.where(key);
   cs->options.checkpoints_kept = oc.integer("checkpoints_kept", 3, Range::closed(1, 1000000));
   cs->options.vtk = oc.boolean("vtk", true);
   cs->options.hdf5 = oc.boolean("hdf5", true);

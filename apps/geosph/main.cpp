@@ -1,10 +1,13 @@
 // geosph command line: run, check, models.
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "apps/case/run_case.hpp"
@@ -79,16 +82,22 @@ int main(int argc, char** argv) {
       rq.out_dir = value("--out");
     } else if (a == "--threads") {
       const std::string v = value("--threads");
-      try {
-        rq.threads = std::stoi(v);
-      } catch (...) {
-        rq.threads = 0;
-      }
-      if (rq.threads < 1) {
-        std::fprintf(stderr, "geosph: --threads expects a whole number >= 1, got '%s'\n",
+      // A whole number from 1 to 4096: "1.5" or "4x" is refused, not read as 1 or 4.
+      const bool digits =
+          !v.empty() && v.size() <= 4 &&
+          std::all_of(v.begin(), v.end(), [](unsigned char c) { return std::isdigit(c); });
+      rq.threads = digits ? std::stoi(v) : 0;
+      if (rq.threads < 1 || rq.threads > 4096) {
+        std::fprintf(stderr, "geosph: --threads expects a whole number from 1 to 4096, got '%s'\n",
                      v.c_str());
         return 2;
       }
+      const unsigned cores = std::thread::hardware_concurrency();
+      if (cores > 0 && static_cast<unsigned>(rq.threads) > cores)
+        std::fprintf(stderr,
+                     "geosph: warning: --threads %d is more than this machine's %u cores; the "
+                     "threads will share them and the run will be slower\n",
+                     rq.threads, cores);
     } else if (a == "--restart") {
       rq.restart = value("--restart");
     } else if (a == "--stages" && cmd == "check") {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config.hpp"
 #include "core/run/io/atomic_file.hpp"
 #include "core/run/io/checkpoint.hpp"
 #include "core/run/io/hdf5_writer.hpp"
@@ -37,6 +39,9 @@ struct RunOptions {
   double frame_interval = 0.1;
   double probe_interval = 0.01;
   double checkpoint_interval = 0.0;  // 0: only at the end and on a signal
+  // Where the case sets each interval ("file:line:column: key"), for the error that an interval
+  // below the time step gets; empty where the interval is a default (then raised to the step).
+  std::string frame_interval_at, probe_interval_at, checkpoint_interval_at;
   int checkpoints_kept = 3;
   bool vtk = true;
   bool hdf5 = true;
@@ -60,6 +65,14 @@ class Interrupted : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// The first whole multiple of the interval after t (within 1e-12 s): counted, not summed, so no
+// interval can stall below ulp(t) and the outputs stay on the grid k * interval.
+inline double next_multiple(double t, double interval) {
+  double next = (std::floor((t + 1e-12) / interval) + 1.0) * interval;
+  if (next <= t + 1e-12) next += interval;  // the division rounded down
+  return std::max(next, std::nextafter(t, INFINITY));
+}
 
 namespace detail {
 inline volatile std::sig_atomic_t stop_signal = 0;
@@ -94,6 +107,7 @@ class Runner {
       next_frame_ = opt_.frame_interval;
       next_checkpoint_ = opt_.checkpoint_interval > 0 ? opt_.checkpoint_interval : INFINITY;
     }
+    check_intervals(w.dt);
 
     const auto start = std::chrono::steady_clock::now();
     last_progress_ = start;
@@ -114,14 +128,14 @@ class Runner {
         ++report_.steps_this_run;
         if (w.t >= next_probe_ - 1e-12) {
           sample();
-          while (next_probe_ <= w.t + 1e-12) next_probe_ += opt_.probe_interval;
+          next_probe_ = next_multiple(w.t, opt_.probe_interval);
         }
         if (w.t >= next_frame_ - 1e-12) {
           frame();
-          while (next_frame_ <= w.t + 1e-12) next_frame_ += opt_.frame_interval;
+          next_frame_ = next_multiple(w.t, opt_.frame_interval);
         }
         if (w.t >= next_checkpoint_ - 1e-12) {
-          while (next_checkpoint_ <= w.t + 1e-12) next_checkpoint_ += opt_.checkpoint_interval;
+          next_checkpoint_ = next_multiple(w.t, opt_.checkpoint_interval);
           checkpoint();
         }
         progress(start, false);
@@ -157,6 +171,25 @@ class Runner {
   }
 
  private:
+  // An output asked for more often than every step is an input error; a default one is raised
+  // to every step.
+  void check_intervals(double dt) {
+    auto check = [&](double& interval, const std::string& at) {
+      if (!(interval > 0.0 && interval < dt)) return;
+      if (at.empty()) {
+        interval = dt;
+        return;
+      }
+      std::ostringstream os;
+      os << at << ": " << interval << " s is below the time step (" << dt
+         << " s at the start): every step would be an output; give at least the time step";
+      throw ConfigError(os.str());
+    };
+    check(opt_.frame_interval, opt_.frame_interval_at);
+    check(opt_.probe_interval, opt_.probe_interval_at);
+    check(opt_.checkpoint_interval, opt_.checkpoint_interval_at);
+  }
+
   void start_outputs() {
     if (opt_.vtk) pvd_.emplace(base_ + ".pvd");
     if (opt_.hdf5)
