@@ -125,3 +125,44 @@ TEST(Probes, TotalStressErrorAgainstTheLoad) {
   TotalStressErrorProbe<2> below("e", 0, -q, -inf, Vec<2>(1.0, 0.09));
   EXPECT_NEAR(below.sample(w), 0.0, 1e-15);
 }
+
+// The level of a still lattice (top row at 0.495 m, cells up to 0.5 m) at every x across a column
+// and up to the tank's walls, within 2 % of a spacing; a stray drop above does not count; a band
+// averages. The old probe (highest particle within dx/2, plus dx/2) gave 0.26 m midway between
+// two columns once they drifted out of its band.
+TEST(Probes, SurfaceHeightAtEveryPositionAcrossAColumn) {
+  World<2> w;
+  w.dx = 0.01;
+  w.kernel = CubicSpline<2>(0.013);
+  const auto l = w.add_layer("water", true);
+  auto& L = w.layers[l];
+  for (int j = 0; j < 50; ++j)
+    for (int i = 0; i < 40; ++i)
+      L.push_back(Vec<2>(0.005 + 0.01 * i, 0.005 + 0.01 * j), Vec<2>::Zero(), 0.1, 1000.0);
+  for (int k = 0; k <= 40; ++k) {
+    const double x = 0.1 + 0.00025 * k;  // one column to the next in 40 steps
+    const SurfaceHeightProbe<2> probe("level", l, Vec<1>(x), 0.0, w.dx);
+    EXPECT_NEAR(probe.sample(w), 0.5, 0.02 * w.dx) << "x " << x;
+  }
+  for (double x : {0.0, 0.002, 0.398, 0.4}) {  // at the block's sides, where the kernel is cut
+    const SurfaceHeightProbe<2> probe("level", l, Vec<1>(x), 0.0, w.dx);
+    EXPECT_NEAR(probe.sample(w), 0.5, 0.02 * w.dx) << "x " << x;
+  }
+  L.push_back(Vec<2>(0.105, 0.56), Vec<2>::Zero(), 0.1, 1000.0);  // a drop 6 cm above
+  const SurfaceHeightProbe<2> line("level", l, Vec<1>(0.105), 0.0, w.dx);
+  EXPECT_NEAR(line.sample(w), 0.5, 0.02 * w.dx);
+  // A step: the left half of the block 5 cm lower; a 4 cm band across it averages.
+  World<2> step;
+  step.dx = w.dx;
+  step.kernel = w.kernel;
+  step.add_layer("water", true);
+  for (std::size_t i = 0; i < L.size(); ++i)
+    if (!(L.x[i][0] < 0.2 && L.x[i][1] > 0.45))
+      step.layers[l].push_back(L.x[i], Vec<2>::Zero(), 0.1, 1000.0);
+  const SurfaceHeightProbe<2> left("left", l, Vec<1>(0.1), 0.0, w.dx);
+  EXPECT_NEAR(left.sample(step), 0.45, 0.02 * w.dx);
+  const SurfaceHeightProbe<2> band("band", l, Vec<1>(0.3), 0.04, w.dx);
+  EXPECT_NEAR(band.sample(step), 0.5, 0.02 * w.dx);
+  const SurfaceHeightProbe<2> nothing("none", l, Vec<1>(2.0), 0.0, w.dx);
+  EXPECT_TRUE(std::isnan(nothing.sample(w)));
+}

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <variant>
 #include <vector>
 
 #include "core/run/probes/probe.hpp"
@@ -18,26 +19,85 @@ bool inside_box(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi) {
   return !((x.array() < lo.array()).any() || (x.array() > hi.array()).any());
 }
 
-// Height of the free surface of a layer above a horizontal position: the highest particle in a
-// band of one spacing around it, plus half a spacing (particles fill cells of size dx).
+// Height of the free surface of a layer above a horizontal position: where the kernel sum of
+// the layer's volume c(z) = sum_j V_j W(x - x_j) on the vertical line falls to half its largest
+// value there (the bulk's, or the bulk's as far as a wall cuts the kernel), searched down from
+// above the highest particle near the line. A lattice's top row gives its cells' top, z + dx/2,
+// at any position across the columns, and a stray drop or two does not reach half the bulk's
+// sum. Averaged over lines at most dx/2 apart across a band when one is given.
 template <int D>
 class SurfaceHeightProbe final : public Probe<D> {
  public:
   SurfaceHeightProbe(std::string name, std::size_t layer, Vec<D - 1> at, double band, double dx)
       : Probe<D>(std::move(name)), layer_(layer), at_(at), band_(band), dx_(dx) {}
   double sample(const World<D>& w) const override {
-    const auto& L = w.layers[layer_];
-    double top = std::numeric_limits<double>::quiet_NaN();
-    for (std::size_t i = 0; i < L.owned(); ++i) {
-      bool inside = true;
-      for (int d = 0; d < D - 1; ++d)
-        inside = inside && std::fabs(L.x[i][d] - at_[d]) <= 0.5 * band_ * (1.0 + 1e-9);
-      if (inside && !(L.x[i][D - 1] <= top)) top = L.x[i][D - 1];
-    }
-    return top + 0.5 * dx_;
+    return std::visit([&](const auto& kernel) { return averaged(w, kernel); }, w.kernel);
   }
 
  private:
+  struct Near {
+    double z, lateral2, volume;
+  };
+
+  template <class Kern>
+  double averaged(const World<D>& w, const Kern& kernel) const {
+    const int per_side = band_ > 0.0 ? static_cast<int>(std::ceil(band_ / dx_)) : 0;
+    const double step = per_side > 0 ? band_ / (2.0 * per_side) : 0.0;
+    int lines = 1;
+    for (int d = 0; d < D - 1; ++d) lines *= 2 * per_side + 1;
+    double sum = 0.0;
+    int found = 0;
+    for (int k = 0; k < lines; ++k) {
+      Vec<D - 1> a = at_;
+      for (int d = 0, rest = k; d < D - 1; ++d, rest /= 2 * per_side + 1)
+        a[d] += step * (rest % (2 * per_side + 1) - per_side);
+      const double level = at_line(w, kernel, a);
+      if (std::isnan(level)) continue;
+      sum += level;
+      ++found;
+    }
+    return found ? sum / found : std::numeric_limits<double>::quiet_NaN();
+  }
+
+  template <class Kern>
+  double at_line(const World<D>& w, const Kern& kernel, const Vec<D - 1>& a) const {
+    const auto& L = w.layers[layer_];
+    const double support = kernel.support();
+    std::vector<Near> near;
+    double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      double r2 = 0.0;
+      for (int d = 0; d < D - 1; ++d) r2 += (L.x[i][d] - a[d]) * (L.x[i][d] - a[d]);
+      if (r2 >= support * support) continue;
+      const double z = L.x[i][D - 1];
+      near.push_back({z, r2, L.m[i] / L.rho[i]});
+      z_lo = std::min(z_lo, z);
+      z_hi = std::max(z_hi, z);
+    }
+    if (near.empty()) return std::numeric_limits<double>::quiet_NaN();
+    auto c = [&](double z) {
+      double s = 0.0;
+      for (const Near& n : near)
+        s += n.volume * kernel.w(std::sqrt(n.lateral2 + (z - n.z) * (z - n.z)));
+      return s;
+    };
+    const double dz = 0.25 * dx_;
+    double c_max = 0.0;
+    for (double z = z_lo; z <= z_hi + dz; z += dz) c_max = std::max(c_max, c(z));
+    const double half = 0.5 * c_max;
+    // Down from above the kernel's reach to the first sample at half the bulk's sum, then bisect.
+    double above = z_hi + support, below = above;
+    while (below > z_lo - support && c(below) < half) {
+      above = below;
+      below -= dz;
+    }
+    for (int k = 0; k < 40 && above - below > 1e-6 * dx_; ++k) {
+      const double mid = 0.5 * (above + below);
+      (c(mid) < half ? above : below) = mid;
+    }
+    return 0.5 * (above + below);
+  }
+
   std::size_t layer_;
   Vec<D - 1> at_;
   double band_, dx_;

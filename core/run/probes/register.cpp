@@ -70,12 +70,13 @@ void register_probes(ProbeRegistry<D>& r) {
         const auto at = c.numbers("at", D - 1);
         Vec<D - 1> pos;
         for (int d = 0; d < D - 1; ++d) pos[d] = at[static_cast<std::size_t>(d)];
-        const double band = c.number("band", w.dx, Range::positive());
+        const double band = c.number("band", 0.0, Range::non_negative());
         return std::make_unique<SurfaceHeightProbe<D>>(c.string("name"), layer, pos, band, w.dx);
       },
       {ParamSpec::vector("at", "m", "D-1", "horizontal position"),
-       {"band", "m", 0.0, 0.0, 1e300, "width of the sampled band", false, "dx"}},
-      "free-surface height of a layer above a horizontal position");
+       {"band", "m", 0.0, 0.0, 1e300, "width across which the level is averaged (0: the line)"}},
+      "free-surface height of a layer above a horizontal position: where the kernel sum of its "
+      "volume falls to half the bulk's");
   r.add(
       "furthest_particle",
       [](const Config& c, const World<D>& w) -> Ptr {
