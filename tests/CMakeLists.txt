@@ -16,6 +16,7 @@ geosph_test(test_registry unit)
 geosph_test(test_config unit)
 geosph_test(test_water_cases verification)
 geosph_test(test_outputs unit)
+geosph_test(test_json unit)
 target_compile_definitions(test_outputs PRIVATE GEOSPH_BINARY="$<TARGET_FILE:geosph>"
   GEOSPH_BENCH_BINARY="$<TARGET_FILE:geosph-bench>")
 add_dependencies(test_outputs geosph geosph-bench)

@@ -3,7 +3,9 @@
 
 #include <cmath>
 #include <iomanip>
+#include <cstdio>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <variant>
@@ -15,7 +17,10 @@ class JsonObject {
  public:
   void set(const std::string& key, double v) { items_[key] = Item{v}; }
   void set(const std::string& key, const std::string& v) { items_[key] = Item{v}; }
-  void set(const std::string& key, const JsonObject& v) { items_[key] = Item{Nested{v.str(1)}}; }
+  // Kept whole and laid out at its depth when written.
+  void set(const std::string& key, const JsonObject& v) {
+    items_[key] = Item{std::make_shared<const JsonObject>(v)};
+  }
   void set_list(const std::string& key, const std::vector<double>& v) {
     std::ostringstream os;
     os << "[";
@@ -34,6 +39,8 @@ class JsonObject {
       if (auto d = std::get_if<double>(&item.value)) os << number(*d);
       if (auto s = std::get_if<std::string>(&item.value)) os << quote(*s);
       if (auto n = std::get_if<Nested>(&item.value)) os << n->text;
+      if (auto o = std::get_if<std::shared_ptr<const JsonObject>>(&item.value))
+        os << (*o)->str(indent + 1);
       os << (++k < items_.size() ? ",\n" : "\n");
     }
     os << end_pad << "}";
@@ -54,6 +61,12 @@ class JsonObject {
         out += "\\n";
         continue;
       }
+      if (static_cast<unsigned char>(c) < 0x20) {  // other control characters: \u00XX
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+        out += buf;
+        continue;
+      }
       out += c;
     }
     return out + "\"";
@@ -64,7 +77,7 @@ class JsonObject {
     std::string text;
   };
   struct Item {
-    std::variant<double, std::string, Nested> value;
+    std::variant<double, std::string, Nested, std::shared_ptr<const JsonObject>> value;
   };
   std::map<std::string, Item> items_;
 };
