@@ -75,10 +75,14 @@ class SurfaceHeightProbe final : public Probe<D> {
       z_hi = std::max(z_hi, z);
     }
     if (near.empty()) return std::numeric_limits<double>::quiet_NaN();
+    // Sorted by height, so that c(z) sums only the particles within the support of z.
+    std::sort(near.begin(), near.end(), [](const Near& p, const Near& q) { return p.z < q.z; });
     auto c = [&](double z) {
+      auto it = std::lower_bound(near.begin(), near.end(), z - support,
+                                 [](const Near& n, double v) { return n.z < v; });
       double s = 0.0;
-      for (const Near& n : near)
-        s += n.volume * kernel.w(std::sqrt(n.lateral2 + (z - n.z) * (z - n.z)));
+      for (; it != near.end() && it->z <= z + support; ++it)
+        s += it->volume * kernel.w(std::sqrt(it->lateral2 + (z - it->z) * (z - it->z)));
       return s;
     };
     const double dz = 0.25 * dx_;
