@@ -1,10 +1,12 @@
 // Runs are never lost: a restart from a checkpoint ends with the same particle state as the
 // uninterrupted run, bit for bit with the same thread count, and so does a run killed mid-write.
 #include <gtest/gtest.h>
+#include <hdf5.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "apps/case/case_builder.hpp"
@@ -159,6 +161,112 @@ TEST(Restart, WrongCheckpointIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("not a readable HDF5 checkpoint"), std::string::npos)
         << e.what();
   }
+}
+
+namespace {
+// A copy of a checkpoint with one thing changed through HDF5.
+fs::path damaged(const fs::path& cp, const std::string& tag,
+                 const std::function<void(hid_t file, hid_t water)>& change) {
+  const fs::path out = cp.parent_path() / ("damaged_" + tag + ".h5");
+  fs::copy_file(cp, out, fs::copy_options::overwrite_existing);
+  hid_t f = H5Fopen(out.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  hid_t g = H5Gopen2(f, "layers/water", H5P_DEFAULT);
+  change(f, g);
+  H5Gclose(g);
+  H5Fclose(f);
+  return out;
+}
+void set_attribute(hid_t obj, const char* name, double v) {
+  hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
+  H5Awrite(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+}
+std::string restart_error(const std::string& out, const fs::path& cp) {
+  try {
+    run(out, 0.4, cp.string());
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+}  // namespace
+
+// A checkpoint is checked before use: its clock, counts, array lengths, a checksum of its data
+// and the case it was written by (a longer run, more outputs or other probes may continue it;
+// other physics only with --force, which summary.json then reports).
+TEST(Restart, DamagedOrForeignCheckpointsAreRefusedSayingWhatIsWrong) {
+  const std::string a = (fs::path(testing::TempDir()) / "geosph_restart_checked").string();
+  fs::remove_all(a);
+  run(a, 0.2);
+  const fs::path cp = checkpoints(a).front();
+  EXPECT_NO_THROW(run(a, 0.4, cp.string()));  // longer than the checkpoint's run: fine
+
+  const fs::path halo =
+      damaged(cp, "halo", [](hid_t, hid_t g) { set_attribute(g, "halo_count", 1e12); });
+  EXPECT_NE(restart_error(a, halo).find("halo_count"), std::string::npos) << restart_error(a, halo);
+  const fs::path clock =
+      damaged(cp, "clock", [](hid_t f, hid_t) { set_attribute(f, "t", -1e300); });
+  EXPECT_NE(restart_error(a, clock).find("is not a time"), std::string::npos);
+  const fs::path shorter = damaged(cp, "short", [](hid_t, hid_t g) {
+    H5Ldelete(g, "m", H5P_DEFAULT);
+    hsize_t dims[2] = {3, 1};
+    const double m[3] = {1, 1, 1};
+    hid_t space = H5Screate_simple(2, dims, nullptr);
+    hid_t ds = H5Dcreate2(g, "m", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, m);
+    H5Dclose(ds);
+    H5Sclose(space);
+  });
+  EXPECT_NE(restart_error(a, shorter).find("m has 3 x 1 numbers"), std::string::npos)
+      << restart_error(a, shorter);
+  // One flipped byte inside the data of the water's positions.
+  haddr_t offset = 0;
+  {
+    hid_t f = H5Fopen(cp.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    hid_t ds = H5Dopen2(f, "layers/water/x", H5P_DEFAULT);
+    hsize_t chunk_offset[2];
+    unsigned mask = 0;
+    hsize_t size = 0;
+    hid_t space = H5Dget_space(ds);
+    ASSERT_GE(H5Dget_chunk_info(ds, space, 0, chunk_offset, &mask, &offset, &size), 0);
+    ASSERT_GT(size, 200u);
+    H5Sclose(space);
+    H5Dclose(ds);
+    H5Fclose(f);
+  }
+  const fs::path flipped = cp.parent_path() / "damaged_byte.h5";
+  fs::copy_file(cp, flipped, fs::copy_options::overwrite_existing);
+  {
+    std::fstream io(flipped, std::ios::in | std::ios::out | std::ios::binary);
+    io.seekg(static_cast<std::streamoff>(offset + 100));
+    char c = 0;
+    io.read(&c, 1);
+    c = static_cast<char>(c ^ 0x10);
+    io.seekp(static_cast<std::streamoff>(offset + 100));
+    io.write(&c, 1);
+  }
+  EXPECT_NE(restart_error(a, flipped).find("checksum"), std::string::npos)
+      << restart_error(a, flipped);
+
+  // Other physics: refused, naming the key; with force, continued and said.
+  CaseRequest rq;
+  rq.file = sheet_pile;
+  rq.overrides = coarse;
+  rq.overrides.insert(rq.overrides.end(), {"time.end=0.4", "phases.water.viscosity.alpha=0.07"});
+  rq.out_dir = a;
+  rq.quiet = true;
+  rq.restart = cp.string();
+  try {
+    run_case(rq);
+    ADD_FAILURE() << "a changed case continued";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("phases.0.viscosity.alpha: 0.07 (checkpoint: 0.05)"),
+              std::string::npos)
+        << e.what();
+  }
+  rq.force = true;
+  run_case(rq);
+  EXPECT_NE(read(fs::path(a) / "summary.json").find("\"restart_forced_past\""), std::string::npos);
 }
 
 TEST(Restart, KilledRunRestartsFromItsLastCheckpoint) {

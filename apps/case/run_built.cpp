@@ -16,6 +16,7 @@ CaseOutcome run_built_case(Case<D>& cs, const CaseRequest& rq) {
   cs.options.out_dir = out.out_dir;
   cs.options.quiet = rq.quiet;
   cs.options.restart_file = rq.restart;
+  cs.options.force = rq.force;
   std::filesystem::create_directories(out.out_dir);
   write_text_atomically(
       (std::filesystem::path(out.out_dir) / (cs.name + ".resolved.yaml")).string(),
@@ -45,6 +46,7 @@ CaseOutcome run_built_case(Case<D>& cs, const CaseRequest& rq) {
   s.set("steps_this_run", static_cast<double>(rep.steps_this_run));
   s.set("last_checkpoint", rep.last_checkpoint);
   if (!rq.restart.empty()) s.set("restarted_from", rq.restart);
+  if (!rep.forced_restart.empty()) s.set("restart_forced_past", rep.forced_restart);
   s.set("threads", static_cast<double>(omp_get_max_threads()));
   s.set("frames", static_cast<double>(rep.frames));
   s.set("results", results);

@@ -16,6 +16,7 @@ struct CaseRequest {
   std::string out_dir;                 // empty: out/<case name>
   bool quiet = false;
   std::string restart;  // checkpoint to continue from
+  bool force = false;   // continue it even where the case differs from the checkpoint's
   int threads = 0;      // 0: leave OpenMP's default
 };
 

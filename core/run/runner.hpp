@@ -48,6 +48,7 @@ struct RunOptions {
   bool quiet = false;
   double progress_seconds = 10.0;  // a plain line this often when not on a terminal
   std::string restart_file;        // continue from this checkpoint
+  bool force = false;              // continue it even where the case differs from its own
 };
 
 struct RunReport {
@@ -58,6 +59,7 @@ struct RunReport {
   ProbeSeries series;
   int frames = 0;
   std::string last_checkpoint;
+  std::string forced_restart;  // what differed from the checkpoint's case, where forced
 };
 
 // Thrown after a SIGINT or SIGTERM once the state is saved.
@@ -202,7 +204,8 @@ class Runner {
   void resume() {
     auto& w = sim_.world;
     StateMap state;
-    read_checkpoint<D>(opt_.restart_file, w, state);
+    report_.forced_restart =
+        read_checkpoint<D>(opt_.restart_file, w, state, physics_of(opt_.resolved_text), opt_.force);
     for (auto& c : sim_.components) c->load_state(state);
     auto get = [&](const std::string& k, double fallback) {
       const auto it = state.find(k);
@@ -310,7 +313,7 @@ class Runner {
     char name[64];
     std::snprintf(name, sizeof name, "_step%010zu.h5", w.step);
     const fs::path path = dir / (opt_.case_name + name);
-    write_checkpoint<D>(path.string(), w, state, opt_.case_text);
+    write_checkpoint<D>(path.string(), w, state, opt_.case_text, physics_of(opt_.resolved_text));
     report_.last_checkpoint = path.string();
     // Keep the newest few.
     std::vector<fs::path> all;
