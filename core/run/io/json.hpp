@@ -2,8 +2,8 @@
 #pragma once
 
 #include <cmath>
-#include <iomanip>
 #include <cstdio>
+#include <iomanip>
 #include <map>
 #include <memory>
 #include <sstream>
