@@ -47,7 +47,8 @@ add_library(geosph_core
   core/run/probes/register.cpp
   core/run/io/vtk_writer.cpp
   core/run/io/hdf5_writer.cpp
-  core/run/io/checkpoint.cpp)
+  core/run/io/checkpoint.cpp
+  core/run/io/output_folder.cpp)
 target_include_directories(geosph_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(geosph_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(geosph_core PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} geosph_warnings

@@ -22,6 +22,7 @@ inline CaseOutcome run_shipped_case(const std::string& rel, std::vector<std::str
                 ("geosph_" + tag + "_" + std::to_string(getpid())))
                    .string();
   rq.quiet = true;
+  rq.overwrite = true;  // the folder of an earlier test run
   return run_case(rq);
 }
 

@@ -118,6 +118,7 @@ TEST(Geometry, PolylineWallBuildsWithSharedCornersOnce) {
   rq.file = file;
   rq.out_dir = (fs::path(testing::TempDir()) / "geosph_polyline").string();
   rq.quiet = true;
+  rq.overwrite = true;  // the folder of an earlier test run
   const auto out = run_case(rq);
   EXPECT_EQ(out.results.count("step_crossings"), 1u);
   EXPECT_EQ(out.results.at("step_crossings"), 0.0);

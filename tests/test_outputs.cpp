@@ -1,5 +1,7 @@
 // What a run leaves behind: names and formats other tools read, and the command line's contract.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -28,6 +30,7 @@ TEST(Outputs, RunWritesParaViewHdf5ProbesAndSummary) {
   rq.overrides = {"particles.dx=0.04", "time.end=0.2", "output.frame_interval=0.1"};
   rq.out_dir = (fs::path(testing::TempDir()) / "geosph_outputs").string();
   rq.quiet = true;
+  rq.overwrite = true;  // the folder of an earlier test run
   fs::remove_all(rq.out_dir);
   const auto out = run_case(rq);
   const fs::path d(rq.out_dir);
@@ -67,6 +70,7 @@ TEST(Outputs, IntervalsAreCountedAndNotBelowTheTimeStep) {
   rq.file = sheet_pile;
   rq.out_dir = (fs::path(testing::TempDir()) / "geosph_intervals").string();
   rq.quiet = true;
+  rq.overwrite = true;  // the folder of an earlier test run
   for (const std::string key : {"frame_interval", "probe_interval", "checkpoint_interval"}) {
     rq.overrides = {"particles.dx=0.04", "time.end=0.01", "output." + key + "=1e-17"};
     try {
@@ -91,6 +95,7 @@ TEST(Outputs, ResultsDoNotDependOnTheThreadCount) {
     rq.out_dir =
         (fs::path(testing::TempDir()) / ("geosph_threads_" + std::to_string(threads))).string();
     rq.quiet = true;
+    rq.overwrite = true;  // the folder of an earlier test run
     rq.threads = threads;
     return run_case(rq);
   };
@@ -125,14 +130,14 @@ TEST(CommandLine, ExitCodesAndMessages) {
   EXPECT_EQ(run("run /nonexistent.yaml"), 2);
   EXPECT_NE(read(log).find("/nonexistent.yaml: cannot open the case file"), std::string::npos);
   const std::string out = (fs::path(testing::TempDir()) / "geosph_cli_run").string();
-  EXPECT_EQ(run("run " + sheet_pile + " --quiet --out " + out +
+  EXPECT_EQ(run("run " + sheet_pile + " --quiet --overwrite --out " + out +
                 " --set particles.dx=0.04 --set time.end=0.05"),
             0);
   EXPECT_EQ(read(log), "");  // --quiet prints nothing
   EXPECT_TRUE(fs::exists(fs::path(out) / "summary.json"));
   // A run that blows up stops with a message naming the particle, and exits 1.
   EXPECT_EQ(
-      run("run " + sheet_pile + " --quiet --out " + out +
+      run("run " + sheet_pile + " --quiet --overwrite --out " + out +
           " --set particles.dx=0.04 --set time.end=1 --set time.cfl=0.99 --set time.dt_max=0.01"
           " --set phases.water.eos.sound_speed=3"),
       1);
@@ -148,6 +153,50 @@ TEST(CommandLine, ExitCodesAndMessages) {
     snapshot = snapshot || e.path().filename().string().rfind("snapshot_", 0) == 0;
   EXPECT_TRUE(snapshot);
   EXPECT_EQ(run("plot /nonexistent-folder"), 2);
+}
+
+// A run owns its folder: a second run into it is refused unless it replaces (--overwrite) or
+// continues (--restart) the first; a folder locked by a live run is refused naming that run, a
+// lock left by a killed run is taken over; a run id in summary.json and resolved.yaml.
+TEST(CommandLine, ARunOwnsItsOutputFolder) {
+  const std::string geosph = GEOSPH_BINARY;
+  const std::string log = (fs::path(testing::TempDir()) / "geosph_owner.log").string();
+  const std::string out = (fs::path(testing::TempDir()) / "geosph_owner").string();
+  fs::remove_all(out);
+  const std::string args = "run " + sheet_pile + " --quiet --out " + out +
+                           " --set particles.dx=0.04 --set time.end=0.02";
+  auto run = [&](const std::string& extra) {
+    return WEXITSTATUS(std::system((geosph + " " + args + extra + " > " + log + " 2>&1").c_str()));
+  };
+  ASSERT_EQ(run(""), 0) << read(log);
+  const std::string first = read(fs::path(out) / "summary.json");
+  EXPECT_NE(first.find("\"run_id\""), std::string::npos);
+  EXPECT_EQ(read(fs::path(out) / "sheet_pile.resolved.yaml").rfind("# run ", 0), 0u);
+  EXPECT_EQ(run(""), 2);
+  EXPECT_NE(read(log).find("holds an earlier run"), std::string::npos) << read(log);
+  EXPECT_EQ(read(fs::path(out) / "summary.json"), first);  // untouched
+  EXPECT_EQ(run(" --overwrite"), 0) << read(log);
+  EXPECT_NE(read(fs::path(out) / "summary.json"), first);
+  // A lock held by this (live) test process; then one whose process has ended.
+  std::ofstream(fs::path(out) / ".geosph.lock") << getpid() << " " << [] {
+    char h[256] = {};
+    gethostname(h, sizeof h - 1);
+    return std::string(h);
+  }() << " some-run\n";
+  EXPECT_EQ(run(" --overwrite"), 2);
+  EXPECT_NE(read(log).find("in use by run some-run (pid " + std::to_string(getpid()) + ")"),
+            std::string::npos)
+      << read(log);
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  waitpid(child, nullptr, 0);
+  std::ofstream(fs::path(out) / ".geosph.lock", std::ios::trunc) << child << " " << [] {
+    char h[256] = {};
+    gethostname(h, sizeof h - 1);
+    return std::string(h);
+  }() << " killed-run\n";
+  EXPECT_EQ(run(" --overwrite"), 0) << read(log);
+  EXPECT_FALSE(fs::exists(fs::path(out) / ".geosph.lock"));  // released at the end
 }
 
 // geosph-bench: one JSON line per thread count, the runs alternating, the fastest reported.

@@ -67,6 +67,7 @@ CaseOutcome run_text(const std::string& text, const std::string& tag) {
   rq.file = file.string();
   rq.out_dir = (dir / "out").string();
   rq.quiet = true;
+  rq.overwrite = true;  // the folder of an earlier test run
   return run_case(rq);
 }
 

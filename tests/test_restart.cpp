@@ -76,6 +76,7 @@ CaseOutcome run(const std::string& out, double end, const std::string& restart =
   rq.overrides.push_back("time.end=" + std::to_string(end));
   rq.out_dir = out;
   rq.quiet = true;
+  rq.overwrite = true;  // the folder of an earlier test run
   rq.threads = 2;
   rq.restart = restart;
   return run_case(rq);
@@ -117,6 +118,7 @@ void expect_restart_bit_for_bit(const std::string& rel, const std::vector<std::s
   rq.overrides.push_back(dx);
   rq.out_dir = a;
   rq.quiet = true;
+  rq.overwrite = true;  // the folder of an earlier test run
   rq.threads = 2;
   const auto full = run_case(rq);
   const auto cps = checkpoints(a);
@@ -255,6 +257,7 @@ TEST(Restart, DamagedOrForeignCheckpointsAreRefusedSayingWhatIsWrong) {
   rq.overrides.insert(rq.overrides.end(), {"time.end=0.4", "phases.water.viscosity.alpha=0.07"});
   rq.out_dir = a;
   rq.quiet = true;
+  rq.overwrite = true;  // the folder of an earlier test run
   rq.restart = cp.string();
   try {
     run_case(rq);

@@ -22,6 +22,7 @@ CaseOutcome run(const std::string& rel, std::vector<std::string> overrides) {
                  std::to_string(getpid())))
                    .string();
   rq.quiet = true;
+  rq.overwrite = true;  // the folder of an earlier test run
   return run_case(rq);
 }
 

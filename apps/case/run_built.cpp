@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/run/io/atomic_file.hpp"
+#include "core/run/io/output_folder.hpp"
 
 namespace geosph {
 
@@ -17,7 +18,8 @@ CaseOutcome run_built_case(Case<D>& cs, const CaseRequest& rq) {
   cs.options.quiet = rq.quiet;
   cs.options.restart_file = rq.restart;
   cs.options.force = rq.force;
-  std::filesystem::create_directories(out.out_dir);
+  const OutputFolder folder(out.out_dir, cs.name, output_folder_use(rq));
+  cs.options.resolved_text = "# run " + folder.run_id() + "\n" + cs.options.resolved_text;
   write_text_atomically(
       (std::filesystem::path(out.out_dir) / (cs.name + ".resolved.yaml")).string(),
       cs.options.resolved_text);
@@ -34,6 +36,7 @@ CaseOutcome run_built_case(Case<D>& cs, const CaseRequest& rq) {
   for (const auto& [k, v] : out.results) results.set(k, v);
   auto& s = out.summary;
   s.set("case", cs.name);
+  s.set("run_id", folder.run_id());
   s.set("dimension", static_cast<double>(D));
   s.set("particles", static_cast<double>(rep.particles));
   s.set("steps", static_cast<double>(rep.steps));

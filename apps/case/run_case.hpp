@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/run/io/json.hpp"
+#include "core/run/io/output_folder.hpp"
 #include "core/run/runner.hpp"
 
 namespace geosph {
@@ -15,10 +16,17 @@ struct CaseRequest {
   std::vector<std::string> overrides;  // --set KEY=VALUE
   std::string out_dir;                 // empty: out/<case name>
   bool quiet = false;
-  std::string restart;  // checkpoint to continue from
-  bool force = false;   // continue it even where the case differs from the checkpoint's
-  int threads = 0;      // 0: leave OpenMP's default
+  std::string restart;     // checkpoint to continue from
+  bool force = false;      // continue it even where the case differs from the checkpoint's
+  bool overwrite = false;  // replace an earlier run's outputs in out_dir (else: refused)
+  int threads = 0;         // 0: leave OpenMP's default
 };
+
+// How a run takes its output folder: continuing (--restart), replacing (--overwrite) or new.
+inline FolderUse output_folder_use(const CaseRequest& rq) {
+  if (!rq.restart.empty()) return FolderUse::resume;
+  return rq.overwrite ? FolderUse::overwrite : FolderUse::fresh;
+}
 
 struct CaseOutcome {
   std::string name;

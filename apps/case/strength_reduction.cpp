@@ -104,7 +104,7 @@ CaseOutcome sweep(const CaseRequest& rq, const Config& root, const StrengthReduc
   CaseOutcome out;
   out.name = name;
   out.out_dir = rq.out_dir.empty() ? (std::filesystem::path("out") / name).string() : rq.out_dir;
-  std::filesystem::create_directories(out.out_dir);
+  const OutputFolder folder(out.out_dir, name, output_folder_use(rq));
   std::vector<double> srf, displacement, growth, failed;
   double fos = NAN, wall = 0.0, steps = 0.0, particles = 0.0;
   JsonObject at_failure;  // the results of the run at the factor of safety
@@ -180,6 +180,7 @@ CaseOutcome sweep(const CaseRequest& rq, const Config& root, const StrengthReduc
   out.results["factor_of_safety"] = fos;
   auto& s = out.summary;
   s.set("case", name);
+  s.set("run_id", folder.run_id());
   s.set("mode", "strength_reduction");
   s.set("particles", particles);
   s.set("steps", steps);

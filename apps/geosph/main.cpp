@@ -22,7 +22,7 @@ int usage(int code) {
       code ? stderr : stdout,
       "usage:\n"
       "  geosph run CASE.yaml [--out DIR] [--threads N] [--quiet] [--set KEY=VALUE ...]\n"
-      "                       [--restart CHECKPOINT.h5 [--force]]\n"
+      "                       [--overwrite | --restart CHECKPOINT.h5 [--force]]\n"
       "  geosph check CASE.yaml [--stages] [--set KEY=VALUE ...]\n"
       "  geosph models [--plugin LIBRARY.so ...]\n"
       "  geosph plot DIR [--field pressure|density|speed|NAME] [--frames last|all|K,...]\n");
@@ -102,6 +102,8 @@ int main(int argc, char** argv) {
       rq.restart = value("--restart");
     } else if (a == "--force" && cmd == "run") {
       rq.force = true;
+    } else if (a == "--overwrite" && cmd == "run") {
+      rq.overwrite = true;
     } else if (a == "--stages" && cmd == "check") {
       stages = true;
     } else if (a == "--quiet") {
