@@ -11,6 +11,7 @@
 
 #include "apps/case/case_builder.hpp"
 #include "apps/case/run_case.hpp"
+#include "core/run/io/atomic_file.hpp"
 #include "core/run/io/checkpoint.hpp"
 
 using namespace geosph;
@@ -270,6 +271,39 @@ TEST(Restart, DamagedOrForeignCheckpointsAreRefusedSayingWhatIsWrong) {
   rq.force = true;
   run_case(rq);
   EXPECT_NE(read(fs::path(a) / "summary.json").find("\"restart_forced_past\""), std::string::npos);
+}
+
+// A write that fails (the frame's temporary file is /dev/full: "No space left on device") stops the
+// run naming the file, the reason and the last good checkpoint, renames nothing half-written into
+// place, and the run continues from that checkpoint bit for bit.
+TEST(Restart, FailedWriteStopsTheRunAndItContinuesFromTheLastCheckpoint) {
+  const std::string a = (fs::path(testing::TempDir()) / "geosph_full_disk").string();
+  const std::string whole = (fs::path(testing::TempDir()) / "geosph_full_disk_whole").string();
+  fs::remove_all(a);
+  fs::remove_all(whole);
+  fs::create_directories(a);
+  const fs::path trap = fs::path(a) / "sheet_pile_water_00003.vtp.tmp";
+  fs::create_symlink("/dev/full", trap);
+  std::string message;
+  try {
+    run(a, 0.6);
+  } catch (const WriteError& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("sheet_pile_water_00003.vtp.tmp: No space left on device"),
+            std::string::npos)
+      << message;
+  const auto at = message.find("the last good checkpoint is ");
+  ASSERT_NE(at, std::string::npos) << message;
+  const std::string last = message.substr(at + 28);
+  EXPECT_TRUE(fs::exists(last)) << last;
+  EXPECT_FALSE(fs::exists(fs::path(a) / "sheet_pile_water_00003.vtp"));
+  EXPECT_FALSE(fs::exists(fs::path(a) / "summary.json"));
+  EXPECT_FALSE(fs::is_symlink(trap));  // the partial file is removed, not renamed into place
+  run(a, 0.6, last);
+  run(whole, 0.6);
+  EXPECT_EQ(read(fs::path(a) / "probes.csv"), read(fs::path(whole) / "probes.csv"));
+  expect_same_state(load(checkpoints(whole).back()), load(checkpoints(a).back()));
 }
 
 TEST(Restart, KilledRunRestartsFromItsLastCheckpoint) {

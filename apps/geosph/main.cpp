@@ -1,4 +1,5 @@
 // geosph command line: run, check, models.
+#include <hdf5.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -32,6 +33,9 @@ int usage(int code) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // HDF5 closes what is still open at exit; after a failed write (a full disk) that crashed
+  // (exit 139). Every file geosph writes is closed before it exits.
+  H5dont_atexit();
   if (argc < 2) return usage(2);
   const std::string cmd = argv[1];
   if (cmd == "-h" || cmd == "--help" || cmd == "help") return usage(0);
@@ -150,6 +154,11 @@ int main(int argc, char** argv) {
     return 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "geosph: error: %s\n", e.what());
+    return 1;
+  } catch (...) {
+    std::fprintf(stderr,
+                 "geosph: error: an exception that is not a std::exception (thrown by a "
+                 "plugin?)\n");
     return 1;
   }
 }

@@ -152,6 +152,18 @@ class Runner {
       }
     } catch (const Interrupted&) {
       throw;
+    } catch (const WriteError& e) {
+      // Nothing more is written (the next write would fail too); say where to continue from.
+      try {
+        finish();
+      } catch (...) {
+      }
+      if (!opt_.quiet) std::fprintf(stderr, "\n");
+      throw WriteError(std::string(e.what()) + "; the run stopped at step " +
+                       std::to_string(w.step) + ", t = " + std::to_string(w.t) + " s; " +
+                       (report_.last_checkpoint.empty()
+                            ? "no checkpoint was written"
+                            : "the last good checkpoint is " + report_.last_checkpoint));
     } catch (...) {
       // Keep what the run reached for inspection, then report the failure.
       try {
@@ -196,8 +208,11 @@ class Runner {
     if (opt_.vtk) pvd_.emplace(base_ + ".pvd");
     if (opt_.hdf5)
       h5_ = std::make_unique<Hdf5Writer>(base_ + ".h5", opt_.case_text, opt_.resolved_text, D);
+    errno = 0;
     csv_.open(csv_path(), std::ios::trunc);
     csv_ << header() << "\n";
+    csv_.flush();
+    if (!csv_) throw WriteError("cannot write " + csv_path() + ": " + os_error());
   }
 
   // Restores the world and the schedule from a checkpoint; keeps the earlier outputs up to it.
@@ -283,6 +298,7 @@ class Runner {
     }
     csv_ << "\n";
     csv_.flush();
+    if (!csv_) throw WriteError("cannot write " + csv_path() + ": " + os_error());
   }
 
   void frame() {

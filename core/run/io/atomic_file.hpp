@@ -2,12 +2,25 @@
 // leaves a half-written frame, table or summary behind.
 #pragma once
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
 
 namespace geosph {
+
+// A failed write of an output: the run stops (exit 1) naming the file and the system's reason.
+class WriteError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The reason of the last failed system call, e.g. "No space left on device".
+inline std::string os_error() {
+  return errno ? std::strerror(errno) : "unknown reason";
+}
 
 inline std::string temporary_name(const std::string& path) {
   return path + ".tmp";
@@ -17,17 +30,25 @@ inline void commit_file(const std::string& path) {
   std::error_code ec;
   std::filesystem::rename(temporary_name(path), path, ec);
   if (ec)
-    throw std::runtime_error("cannot move " + temporary_name(path) + " to " + path + ": " +
-                             ec.message());
+    throw WriteError("cannot move " + temporary_name(path) + " to " + path + ": " + ec.message());
 }
 
+// Never renames a file that was not written whole: on a failed write the partial one is removed.
 inline void write_text_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = temporary_name(path);
   {
-    std::ofstream out(temporary_name(path), std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + temporary_name(path));
+    errno = 0;
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw WriteError("cannot write " + tmp + ": " + os_error());
     out << text;
     out.flush();
-    if (!out) throw std::runtime_error("write failed: " + temporary_name(path));
+    if (out) out.close();
+    if (!out) {
+      const std::string why = os_error();
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw WriteError("cannot write " + tmp + ": " + why);
+    }
   }
   commit_file(path);
 }

@@ -3,8 +3,10 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -172,8 +174,9 @@ void write_checkpoint(const std::string& path, const World<D>& w, const StateMap
                       const std::string& case_text, const std::string& physics) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const std::string tmp = temporary_name(path);
+  errno = 0;
   hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) throw std::runtime_error("cannot create checkpoint " + tmp);
+  if (f < 0) throw WriteError("cannot create checkpoint " + tmp + ": " + os_error());
   try {
     hdf5::double_attribute(f, "format", kFormat);
     hdf5::double_attribute(f, "dimension", D);
@@ -213,10 +216,18 @@ void write_checkpoint(const std::string& path, const World<D>& w, const StateMap
     for (const auto& [k, v] : state) write_doubles(st, k, v.data(), v.size(), 1);
     H5Gclose(st);
   } catch (const H5Error& e) {
+    const std::string why = os_error();
     H5Fclose(f);
-    throw std::runtime_error("checkpoint " + tmp + ": " + e.what());
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw WriteError("checkpoint " + tmp + ": " + e.what() + ": " + why);
   }
-  if (H5Fclose(f) < 0) throw std::runtime_error("cannot finish checkpoint " + tmp);
+  if (H5Fclose(f) < 0) {
+    const std::string why = os_error();
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw WriteError("cannot finish checkpoint " + tmp + ": " + why);
+  }
   commit_file(path);
 }
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/run/io/atomic_file.hpp"
 #include "core/run/io/hdf5_helpers.hpp"
 
 namespace geosph {
@@ -16,16 +17,18 @@ std::string part_name(const std::string& p) {
   return p + ".part";
 }
 
-void dataset(hid_t group, const std::string& name, hid_t type, const void* data, hsize_t rows,
+// False where HDF5 failed (a full disk, say): the caller names the file.
+bool dataset(hid_t group, const std::string& name, hid_t type, const void* data, hsize_t rows,
              hsize_t cols, const std::string& units) {
   hsize_t dims[2] = {rows, cols};
   hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
   hid_t ds = H5Dcreate2(group, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (ds < 0) throw std::runtime_error("HDF5: cannot create dataset " + name);
-  if (rows > 0) H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
-  hdf5::string_attribute(ds, "units", units);
-  H5Dclose(ds);
+  bool ok = ds >= 0;
+  if (ok && rows > 0) ok = H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0;
+  if (ok) hdf5::string_attribute(ds, "units", units);
+  if (ds >= 0) H5Dclose(ds);
   H5Sclose(space);
+  return ok;
 }
 
 // Units of the named fields geosph declares; a law's or a plugin's own fields stay "-".
@@ -48,8 +51,9 @@ Hdf5Writer::Hdf5Writer(std::string path, const std::string& case_text,
                        const std::string& resolved_case, int dimension)
     : path_(std::move(path)) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  errno = 0;
   file_ = H5Fcreate(part_name(path_).c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error("cannot create " + part_name(path_));
+  if (file_ < 0) throw WriteError("cannot create " + part_name(path_) + ": " + os_error());
   hdf5::string_attribute(file_, "case", case_text);
   hdf5::string_attribute(file_, "resolved_case", resolved_case);
   hdf5::string_attribute(file_, "sign_convention",
@@ -89,36 +93,53 @@ Hdf5Writer::~Hdf5Writer() {
   }
 }
 
+// Renamed into place only when it closed cleanly: a file that failed stays <name>.part.
 void Hdf5Writer::close() {
   if (file_ < 0) return;
-  H5Gclose(frames_);
-  H5Fclose(file_);
+  errno = 0;
+  const bool ok = !failed_ && H5Gclose(frames_) >= 0 && H5Fclose(file_) >= 0;
+  if (failed_) {
+    H5Gclose(frames_);
+    H5Fclose(file_);
+  }
   file_ = -1;
+  if (!ok) throw WriteError("cannot finish " + part_name(path_) + ": " + os_error());
   std::error_code ec;
   std::filesystem::rename(part_name(path_), path_, ec);
-  if (ec) throw std::runtime_error("cannot move " + part_name(path_) + " to " + path_);
+  if (ec)
+    throw WriteError("cannot move " + part_name(path_) + " to " + path_ + ": " + ec.message());
 }
 
 template <int D>
 void Hdf5Writer::write_frame(const World<D>& w, int frame) {
   char name[32];
   std::snprintf(name, sizeof name, "%06d", frame);
+  if (file_ < 0 || failed_) return;
+  errno = 0;
+  bool ok = true;
   hid_t g = H5Gcreate2(frames_, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (g < 0) {
+    failed_ = true;
+    throw WriteError("cannot write frame " + std::string(name) + " to " + part_name(path_) + ": " +
+                     os_error());
+  }
   hdf5::double_attribute(g, "time", w.t);
   hdf5::double_attribute(g, "step", static_cast<double>(w.step));
   for (const auto& L : w.layers) {
     hid_t lg = H5Gcreate2(g, L.name().c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     const hsize_t n = L.size();
-    dataset(lg, "x", H5T_NATIVE_DOUBLE, hdf5::flatten<D>(L.x).data(), n, D, "m");
-    dataset(lg, "v", H5T_NATIVE_DOUBLE, hdf5::flatten<D>(L.v).data(), n, D, "m/s");
-    dataset(lg, "p", H5T_NATIVE_DOUBLE, L.p.data(), n, 1, "Pa");
-    dataset(lg, "rho", H5T_NATIVE_DOUBLE, L.rho.data(), n, 1, "kg/m^3");
-    dataset(lg, "m", H5T_NATIVE_DOUBLE, L.m.data(), n, 1, "kg");
-    dataset(lg, "id", H5T_NATIVE_INT64, L.id.data(), n, 1, "-");
+    ok = ok && lg >= 0;
+    ok = ok && dataset(lg, "x", H5T_NATIVE_DOUBLE, hdf5::flatten<D>(L.x).data(), n, D, "m");
+    ok = ok && dataset(lg, "v", H5T_NATIVE_DOUBLE, hdf5::flatten<D>(L.v).data(), n, D, "m/s");
+    ok = ok && dataset(lg, "p", H5T_NATIVE_DOUBLE, L.p.data(), n, 1, "Pa");
+    ok = ok && dataset(lg, "rho", H5T_NATIVE_DOUBLE, L.rho.data(), n, 1, "kg/m^3");
+    ok = ok && dataset(lg, "m", H5T_NATIVE_DOUBLE, L.m.data(), n, 1, "kg");
+    ok = ok && dataset(lg, "id", H5T_NATIVE_INT64, L.id.data(), n, 1, "-");
     for (const auto& [key, f] : L.scalars())
-      dataset(lg, key, H5T_NATIVE_DOUBLE, f.data(), n, 1, field_units(key));
+      ok = ok && dataset(lg, key, H5T_NATIVE_DOUBLE, f.data(), n, 1, field_units(key));
     for (const auto& [key, f] : L.vectors())
-      dataset(lg, key, H5T_NATIVE_DOUBLE, hdf5::flatten<D>(f).data(), n, D, field_units(key));
+      ok = ok &&
+           dataset(lg, key, H5T_NATIVE_DOUBLE, hdf5::flatten<D>(f).data(), n, D, field_units(key));
     // Tensors as N x 9, row-major (xx, xy, xz, yx, ...); stress in Pa, tension positive.
     for (const auto& [key, f] : L.tensors()) {
       std::vector<double> flat;
@@ -126,12 +147,17 @@ void Hdf5Writer::write_frame(const World<D>& w, int frame) {
       for (const auto& t : f)
         for (int a = 0; a < 3; ++a)
           for (int b = 0; b < 3; ++b) flat.push_back(t(a, b));
-      dataset(lg, key, H5T_NATIVE_DOUBLE, flat.data(), n, 9, field_units(key));
+      ok = ok && dataset(lg, key, H5T_NATIVE_DOUBLE, flat.data(), n, 9, field_units(key));
     }
-    H5Gclose(lg);
+    if (lg >= 0) H5Gclose(lg);
   }
   H5Gclose(g);
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  ok = ok && H5Fflush(file_, H5F_SCOPE_GLOBAL) >= 0;
+  if (!ok) {
+    failed_ = true;
+    throw WriteError("cannot write frame " + std::string(name) + " to " + part_name(path_) + ": " +
+                     os_error());
+  }
 }
 
 template void Hdf5Writer::write_frame<2>(const World<2>&, int);

@@ -31,6 +31,7 @@ class Hdf5Writer {
   std::string path_;
   long file_ = -1;
   long frames_ = -1;
+  bool failed_ = false;  // a write failed: no more frames, and never renamed into place
 };
 
 }  // namespace geosph

@@ -9,6 +9,8 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cerrno>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -80,12 +82,19 @@ void write_vtp(const std::string& path, const ParticleSet<D>& layer) {
     }
     pd->GetPointData()->AddArray(a);
   }
+  vtkObject::GlobalWarningDisplayOff();  // a failed write is reported once, below
   vtkNew<vtkXMLPolyDataWriter> w;
   const std::string tmp = temporary_name(path);
   w->SetFileName(tmp.c_str());
   w->SetInputData(pd);
   w->SetDataModeToBinary();
-  if (w->Write() != 1) throw std::runtime_error("cannot write " + tmp);
+  errno = 0;
+  if (w->Write() != 1 || w->GetErrorCode() != 0) {
+    const std::string why = os_error();
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw WriteError("cannot write " + tmp + ": " + why);
+  }
   commit_file(path);
 }
 
