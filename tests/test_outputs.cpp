@@ -153,6 +153,12 @@ TEST(CommandLine, ExitCodesAndMessages) {
     snapshot = snapshot || e.path().filename().string().rfind("snapshot_", 0) == 0;
   EXPECT_TRUE(snapshot);
   EXPECT_EQ(run("plot /nonexistent-folder"), 2);
+  const fs::path bad = fs::path(testing::TempDir()) / "geosph_bad_csv";
+  fs::create_directories(bad);
+  std::ofstream(bad / "probes.csv") << "t,level\n0,0.5\n0.1,oops\n";
+  EXPECT_EQ(run("plot " + bad.string()), 2);  // a message, not a traceback
+  EXPECT_NE(read(log).find("probes.csv:3:2: 'oops' is not a number"), std::string::npos)
+      << read(log);
 }
 
 // A run owns its folder: a second run into it is refused unless it replaces (--overwrite) or

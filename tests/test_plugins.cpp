@@ -76,7 +76,7 @@ std::string check_error(const std::string& text, const std::string& name) {
   const auto file = dir / name;
   std::ofstream(file) << text;
   try {
-    check_case(file.string(), {});
+    check_case(file.string(), {}, true);
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -84,6 +84,20 @@ std::string check_error(const std::string& text, const std::string& name) {
 }
 
 }  // namespace
+
+// Checking a case loads none of its libraries unless asked: loading one runs its code.
+TEST(Plugins, CheckLoadsNoLibraryUnlessAsked) {
+  const auto dir = temp_dir("unasked");
+  const auto file = dir / "clay.yaml";
+  std::ofstream(file) << clay_column(VON_MISES_PLUGIN, 1e3);
+  try {
+    check_case(file.string(), {});
+    ADD_FAILURE() << "a plugin was loaded unasked";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("--load-plugins"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(check_case(file.string(), {}, true));
+}
 
 TEST(Plugins, RegistersALawThatIsNotBuiltIn) {
   EXPECT_FALSE(builtin_registries<2>().soil_models.contains("von_mises"));
@@ -122,11 +136,11 @@ TEST(Plugins, PathsAreRelativeToTheCaseFile) {
                              std::filesystem::copy_options::overwrite_existing);
   const auto file = dir / "case.yaml";
   std::ofstream(file) << clay_column("clay_law.so", 50e3);
-  EXPECT_NO_THROW(check_case(file.string(), {}));
+  EXPECT_NO_THROW(check_case(file.string(), {}, true));
   // Also from the case's own folder: dlopen gets an absolute path, not the bare name.
   const auto cwd = std::filesystem::current_path();
   std::filesystem::current_path(dir);
-  EXPECT_NO_THROW(check_case("case.yaml", {}));
+  EXPECT_NO_THROW(check_case("case.yaml", {}, true));
   std::filesystem::current_path(cwd);
   EXPECT_EQ(resolve_plugin_path("clay_law.so", file.string()),
             (dir / "clay_law.so").lexically_normal().string());

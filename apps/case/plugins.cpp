@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -19,7 +20,17 @@ std::string resolve_plugin_path(const std::string& path, const std::string& case
 
 template <int D>
 void load_plugin(const std::string& library, Registries<D>& registries) {
-  if (!std::filesystem::exists(library)) throw std::runtime_error("no such file '" + library + "'");
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(library, ec)) throw std::runtime_error("no such file '" + library + "'");
+  // A regular file (after links), not a device or a FIFO; named in full before it runs.
+  const std::string real = fs::canonical(library, ec).string();
+  if (ec || !fs::is_regular_file(real))
+    throw std::runtime_error("'" + library + "' is not a regular file");
+  if (real != library)
+    std::fprintf(stderr, "geosph: loading plugin %s (%s)\n", library.c_str(), real.c_str());
+  else
+    std::fprintf(stderr, "geosph: loading plugin %s\n", library.c_str());
   // Never closed: the factories and the laws they make live in the library.
   void* handle = dlopen(library.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw std::runtime_error("cannot load '" + library + "': " + dlerror());
@@ -41,6 +52,10 @@ void load_plugin(const std::string& library, Registries<D>& registries) {
     enter(r);
   } catch (const std::exception& e) {
     throw std::runtime_error("'" + library + "' failed to register: " + e.what());
+  } catch (...) {
+    throw std::runtime_error("'" + library +
+                             "' failed to register: it threw something that is not a "
+                             "std::exception");
   }
 }
 

@@ -48,8 +48,13 @@ std::string stages_of(const Config& root) {
 }
 }  // namespace
 
-std::string check_case(const std::string& file, const std::vector<std::string>& overrides) {
+std::string check_case(const std::string& file, const std::vector<std::string>& overrides,
+                       bool load_plugins) {
   const Config root = Config::load_file(file, overrides);
+  if (root.has("plugins") && !load_plugins)
+    root.fail("plugins",
+              "the case loads libraries, and a library runs code as it loads: geosph check "
+              "loads them only when asked (--load-plugins)");
   if (root.has("strength_reduction")) check_strength_reduction(root);
   return case_dimension(root) == 2 ? stages_of<2>(root) : stages_of<3>(root);
 }

@@ -38,7 +38,10 @@ struct CaseOutcome {
 
 // Validates only, the order of the step's stages included; throws ConfigError with file, line,
 // column and key on bad input. Returns the stage list (`geosph check --stages`).
-std::string check_case(const std::string& file, const std::vector<std::string>& overrides);
+// A case that names plugins is checked only with `load_plugins` (a library runs code as it loads:
+// checking someone else's case must not run it).
+std::string check_case(const std::string& file, const std::vector<std::string>& overrides,
+                       bool load_plugins = false);
 
 CaseOutcome run_case(const CaseRequest& request);
 

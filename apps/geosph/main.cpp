@@ -24,7 +24,7 @@ int usage(int code) {
       "usage:\n"
       "  geosph run CASE.yaml [--out DIR] [--threads N] [--quiet] [--set KEY=VALUE ...]\n"
       "                       [--overwrite | --restart CHECKPOINT.h5 [--force]]\n"
-      "  geosph check CASE.yaml [--stages] [--set KEY=VALUE ...]\n"
+      "  geosph check CASE.yaml [--stages] [--load-plugins] [--set KEY=VALUE ...]\n"
       "  geosph models [--plugin LIBRARY.so ...]\n"
       "  geosph plot DIR [--field pressure|density|speed|NAME] [--frames last|all|K,...]\n");
   return code;
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
     return usage(2);
   }
   geosph::CaseRequest rq;
-  bool stages = false;
+  bool stages = false, load_plugins = false;
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
     auto value = [&](const char* flag) -> std::string {
@@ -110,6 +110,8 @@ int main(int argc, char** argv) {
       rq.overwrite = true;
     } else if (a == "--stages" && cmd == "check") {
       stages = true;
+    } else if (a == "--load-plugins" && cmd == "check") {
+      load_plugins = true;
     } else if (a == "--quiet") {
       rq.quiet = true;
     } else if (a == "--set") {
@@ -132,7 +134,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (cmd == "check") {
-      const std::string list = geosph::check_case(rq.file, rq.overrides);
+      const std::string list = geosph::check_case(rq.file, rq.overrides, load_plugins);
       if (stages)
         std::printf("%s: ok; the stages of one step, in run order:\n%s", rq.file.c_str(),
                     list.c_str());

@@ -33,6 +33,16 @@ def plot_probes(out):
     if len(rows) < 2:
         return None
     names = rows[0][1:]
+    if not rows[0] or rows[0][0] != "t":
+        raise ValueError(f"{path}:1: the header must start with 't' (t,<probe names>)")
+    for line, r in enumerate(rows[1:], start=2):
+        if len(r) != len(rows[0]):
+            raise ValueError(f"{path}:{line}: {len(r)} values, the header names {len(rows[0])}")
+        for col, v in enumerate(r, start=1):
+            try:
+                float(v)
+            except ValueError:
+                raise ValueError(f"{path}:{line}:{col}: '{v}' is not a number") from None
     t = [float(r[0]) for r in rows[1:]]
     fig, axes = plt.subplots(len(names), 1, figsize=(7, 2.2 * len(names)), sharex=True, squeeze=False)
     for k, name in enumerate(names):
@@ -110,7 +120,11 @@ def main(argv):
         return 2
     made = []
     if os.path.exists(os.path.join(out, "probes.csv")):
-        p = plot_probes(out)
+        try:
+            p = plot_probes(out)
+        except (ValueError, OSError, UnicodeDecodeError) as e:
+            print(f"geosph plot: {e}", file=sys.stderr)
+            return 2
         if p:
             made.append(p)
     made += plot_snapshots(out, field, frames)
