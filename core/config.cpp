@@ -1,11 +1,14 @@
 #include "core/config.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "core/suggest.hpp"
@@ -84,6 +87,31 @@ namespace {
 std::string at(const std::string& name, const YAML::Mark& m) {
   return name + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
+// Where a second document starts, if the text has one. Events only, and at most two documents:
+// yaml-cpp's LoadAll never ends on some malformed texts (its parser keeps finding documents).
+struct DocumentStarts final : YAML::EventHandler {
+  std::vector<YAML::Mark> starts;
+  void OnDocumentStart(const YAML::Mark& m) override { starts.push_back(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+std::optional<YAML::Mark> second_document(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts events;
+  if (!parser.HandleNextDocument(events) || !parser.HandleNextDocument(events)) return {};
+  return events.starts.size() > 1 ? events.starts[1] : YAML::Mark{};
+}
+
 // YAML takes the first of two equal keys without a word; a case that gives one twice is an error.
 void refuse_duplicate_keys(const YAML::Node& n, const std::string& name, const std::string& path) {
   if (n.IsSequence()) {
@@ -111,11 +139,10 @@ Config Config::load_string(const std::string& text, const std::string& name,
   origin->file = name;
   YAML::Node root;
   try {
-    const std::vector<YAML::Node> documents = YAML::LoadAll(text);
-    if (documents.size() > 1)
-      throw ConfigError(at(name, documents[1].Mark()) +
+    root = YAML::Load(text);
+    if (const auto second = second_document(text))
+      throw ConfigError(at(name, *second) +
                         ": a second YAML document (after '---'): a case file holds one case");
-    if (!documents.empty()) root = documents[0];
   } catch (const YAML::ParserException& e) {
     throw ConfigError(at(name, e.mark) + ": YAML syntax error: " + e.msg);
   }

@@ -1,4 +1,4 @@
-# expect: 61_second_document.yaml:8:1: a second YAML document (after '---'): a case file holds one case
+# expect: 61_second_document.yaml:7:1: a second YAML document (after '---'): a case file holds one case
 name: bad
 particles: {dx: 0.1}
 time: {end: 0.1}
