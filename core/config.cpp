@@ -105,6 +105,14 @@ struct DocumentStarts final : YAML::EventHandler {
   void OnMapEnd() override {}
 };
 std::optional<YAML::Mark> second_document(const std::string& text) {
+  // A second document needs a marker line ('---' or '...') at the start of a line: without one,
+  // no second parse.
+  bool marker = false;
+  for (std::size_t at = 0; at < text.size() && !marker; ++at) {
+    if (at > 0 && text[at - 1] != '\n') continue;
+    marker = text.compare(at, 3, "---") == 0 || text.compare(at, 3, "...") == 0;
+  }
+  if (!marker) return {};
   std::istringstream in(text);
   YAML::Parser parser(in);
   DocumentStarts events;
