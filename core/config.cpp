@@ -84,6 +84,7 @@ std::size_t list_item(const YAML::Node& list, const std::string& part, const std
 }  // namespace
 
 namespace {
+// "file:line:column" of a mark.
 std::string at(const std::string& name, const YAML::Mark& m) {
   return name + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
 }
@@ -228,7 +229,7 @@ Config Config::load_file(const std::string& file, const std::vector<std::string>
 std::string Config::locate(const YAML::Mark& m, const std::string& dotted_key) const {
   if (origin_->overridden.count(dotted_key)) return "--set " + dotted_key;
   if (m.line < 0) return origin_->file;
-  return origin_->file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+  return at(origin_->file, m);
 }
 
 std::string Config::where(const std::string& key) const {

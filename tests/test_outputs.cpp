@@ -184,11 +184,9 @@ TEST(CommandLine, ARunOwnsItsOutputFolder) {
   EXPECT_EQ(run(" --overwrite"), 0) << read(log);
   EXPECT_NE(read(fs::path(out) / "summary.json"), first);
   // A lock held by this (live) test process; then one whose process has ended.
-  std::ofstream(fs::path(out) / ".geosph.lock") << getpid() << " " << [] {
-    char h[256] = {};
-    gethostname(h, sizeof h - 1);
-    return std::string(h);
-  }() << " some-run\n";
+  char host[256] = {};
+  gethostname(host, sizeof host - 1);
+  std::ofstream(fs::path(out) / ".geosph.lock") << getpid() << " " << host << " some-run\n";
   EXPECT_EQ(run(" --overwrite"), 2);
   EXPECT_NE(read(log).find("in use by run some-run (pid " + std::to_string(getpid()) + ")"),
             std::string::npos)
@@ -196,11 +194,8 @@ TEST(CommandLine, ARunOwnsItsOutputFolder) {
   const pid_t child = fork();
   if (child == 0) _exit(0);
   waitpid(child, nullptr, 0);
-  std::ofstream(fs::path(out) / ".geosph.lock", std::ios::trunc) << child << " " << [] {
-    char h[256] = {};
-    gethostname(h, sizeof h - 1);
-    return std::string(h);
-  }() << " killed-run\n";
+  std::ofstream(fs::path(out) / ".geosph.lock", std::ios::trunc)
+      << child << " " << host << " killed-run\n";
   EXPECT_EQ(run(" --overwrite"), 0) << read(log);
   EXPECT_FALSE(fs::exists(fs::path(out) / ".geosph.lock"));  // released at the end
 }

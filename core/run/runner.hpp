@@ -211,8 +211,7 @@ class Runner {
     errno = 0;
     csv_.open(csv_path(), std::ios::trunc);
     csv_ << header() << "\n";
-    csv_.flush();
-    if (!csv_) throw WriteError("cannot write " + csv_path() + ": " + os_error());
+    flush_csv();
   }
 
   // Restores the world and the schedule from a checkpoint; keeps the earlier outputs up to it.
@@ -297,6 +296,10 @@ class Runner {
       csv_ << "," << std::setprecision(10) << v;
     }
     csv_ << "\n";
+    flush_csv();
+  }
+
+  void flush_csv() {
     csv_.flush();
     if (!csv_) throw WriteError("cannot write " + csv_path() + ": " + os_error());
   }

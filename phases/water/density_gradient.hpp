@@ -22,6 +22,7 @@ using MatD = Eigen::Matrix<double, D, D>;
 
 template <int D>
 struct DensityGradientAcc {
+  double density_i;  // the particle's own (intrinsic) density, once
   MatD<D> b = MatD<D>::Zero();
   Vec<D> sum = Vec<D>::Zero();
 };
@@ -36,12 +37,12 @@ struct DensityGradientOf {
   double density(std::size_t i) const {
     return porosity ? self->rho[i] / porosity[i] : self->rho[i];
   }
-  DensityGradientAcc<D> initialize(std::size_t) const { return {}; }
-  void interact(DensityGradientAcc<D>& acc, std::size_t i, const Source<D>&, std::uint32_t j,
+  DensityGradientAcc<D> initialize(std::size_t i) const { return {density(i)}; }
+  void interact(DensityGradientAcc<D>& acc, std::size_t, const Source<D>&, std::uint32_t j,
                 const Pair<D>& pr) const {
     const double vol_j = self->m[j] / self->rho[j];
     acc.b -= vol_j * pr.grad_w * pr.xij.transpose();
-    acc.sum += vol_j * (density(j) - density(i)) * pr.grad_w;
+    acc.sum += vol_j * (density(j) - acc.density_i) * pr.grad_w;
   }
   // B is the identity in a full support, about diag(1, 1/2) at a flat free surface and has
   // det(B) about 0.1 at a block's corner (h = 1.3 dx); in a spray too thin to invert, the

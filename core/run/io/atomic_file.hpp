@@ -22,6 +22,15 @@ inline std::string os_error() {
   return errno ? std::strerror(errno) : "unknown reason";
 }
 
+// A write that failed: the partial file is removed, never renamed into place, and the run stops
+// naming it and the system's reason (`why`, taken before anything else can change errno).
+[[noreturn]] inline void discard_failed_write(const std::string& partial, const std::string& what,
+                                              const std::string& why = os_error()) {
+  std::error_code ec;
+  std::filesystem::remove(partial, ec);
+  throw WriteError(what + ": " + why);
+}
+
 inline std::string temporary_name(const std::string& path) {
   return path + ".tmp";
 }
@@ -43,12 +52,7 @@ inline void write_text_atomically(const std::string& path, const std::string& te
     out << text;
     out.flush();
     if (out) out.close();
-    if (!out) {
-      const std::string why = os_error();
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw WriteError("cannot write " + tmp + ": " + why);
-    }
+    if (!out) discard_failed_write(tmp, "cannot write " + tmp);
   }
   commit_file(path);
 }

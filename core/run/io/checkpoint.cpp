@@ -218,16 +218,9 @@ void write_checkpoint(const std::string& path, const World<D>& w, const StateMap
   } catch (const H5Error& e) {
     const std::string why = os_error();
     H5Fclose(f);
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw WriteError("checkpoint " + tmp + ": " + e.what() + ": " + why);
+    discard_failed_write(tmp, "checkpoint " + tmp + ": " + e.what(), why);
   }
-  if (H5Fclose(f) < 0) {
-    const std::string why = os_error();
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw WriteError("cannot finish checkpoint " + tmp + ": " + why);
-  }
+  if (H5Fclose(f) < 0) discard_failed_write(tmp, "cannot finish checkpoint " + tmp);
   commit_file(path);
 }
 

@@ -97,11 +97,9 @@ Hdf5Writer::~Hdf5Writer() {
 void Hdf5Writer::close() {
   if (file_ < 0) return;
   errno = 0;
-  const bool ok = !failed_ && H5Gclose(frames_) >= 0 && H5Fclose(file_) >= 0;
-  if (failed_) {
-    H5Gclose(frames_);
-    H5Fclose(file_);
-  }
+  const bool group_closed = H5Gclose(frames_) >= 0;
+  const bool file_closed = H5Fclose(file_) >= 0;  // whatever the group did: never left open
+  const bool ok = !failed_ && group_closed && file_closed;
   file_ = -1;
   if (!ok) throw WriteError("cannot finish " + part_name(path_) + ": " + os_error());
   std::error_code ec;

@@ -14,7 +14,7 @@ class OutputFolder {
  public:
   // Creates the folder, takes its lock and checks (fresh) or clears (overwrite) what an earlier
   // run of `case_name` left there; throws ConfigError on a busy folder or an earlier run's files.
-  OutputFolder(std::string dir, std::string case_name, FolderUse use);
+  OutputFolder(const std::string& dir, const std::string& case_name, FolderUse use);
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
@@ -22,7 +22,7 @@ class OutputFolder {
   const std::string& run_id() const { return run_id_; }
 
  private:
-  std::string dir_, lock_, run_id_;
+  std::string lock_, run_id_;
 };
 
 }  // namespace geosph

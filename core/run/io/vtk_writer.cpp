@@ -10,7 +10,6 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cerrno>
-#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -89,12 +88,7 @@ void write_vtp(const std::string& path, const ParticleSet<D>& layer) {
   w->SetInputData(pd);
   w->SetDataModeToBinary();
   errno = 0;
-  if (w->Write() != 1 || w->GetErrorCode() != 0) {
-    const std::string why = os_error();
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw WriteError("cannot write " + tmp + ": " + why);
-  }
+  if (w->Write() != 1 || w->GetErrorCode() != 0) discard_failed_write(tmp, "cannot write " + tmp);
   commit_file(path);
 }
 
