@@ -2,7 +2,9 @@
 #include <numbers>
 
 #include "boundaries/dummy_wall.hpp"
+#include "boundaries/flow_boundary_model.hpp"
 #include "boundaries/load_model.hpp"
+#include "boundaries/reservoir.hpp"
 #include "boundaries/stress_wall.hpp"
 #include "boundaries/surface_traction.hpp"
 #include "boundaries/wall_model.hpp"
@@ -151,5 +153,63 @@ void register_loads(LoadRegistry<D>& r) {
 
 template void register_loads<2>(LoadRegistry<2>&);
 template void register_loads<3>(LoadRegistry<3>&);
+
+namespace {
+// A reservoir's target: a level (m), or a table of [time, level] points with times increasing.
+PiecewiseLinear level_schedule(const Config& c) {
+  if (!c.has("level")) c.fail("level", "is required: a level (m) or a table [[t, level], ...]");
+  if (!c.node()["level"].IsSequence())
+    return PiecewiseLinear(std::vector<std::array<double, 2>>{{0.0, c.number("level")}});
+  std::vector<std::array<double, 2>> points;
+  for (const auto& row : c.table("level", 2)) points.push_back({row[0], row[1]});
+  if (points.empty()) c.fail("level", "needs at least one [t, level] point");
+  for (std::size_t k = 1; k < points.size(); ++k)
+    if (!(points[k][0] > points[k - 1][0]))
+      c.fail("level", "times must increase from point to point");
+  return PiecewiseLinear(std::move(points));
+}
+}  // namespace
+
+template <int D>
+void register_flow_boundaries(FlowBoundaryRegistry<D>& r) {
+  r.add(
+      "reservoir",
+      [](const Config& c, FlowBoundaryContext<D>& ctx) -> std::unique_ptr<FlowBoundary<D>> {
+        const World<D>& w = ctx.world;
+        const Config z = c.child("zone");
+        const Vec<D> lo = z.vec<D>("min"), hi = z.vec<D>("max");
+        for (int d = 0; d + 1 < D; ++d) {
+          const double n = (hi[d] - lo[d]) / w.dx;
+          if (!(n >= 1.0) || std::abs(n - std::round(n)) > 1e-6)
+            z.fail("max",
+                   "the zone's width on every horizontal axis must be a whole number of "
+                   "spacings (dx), at least one");
+        }
+        if (!(hi[D - 1] - lo[D - 1] >= w.dx)) z.fail("max", "the zone must be at least dx high");
+        z.done();
+        Vec<D> down = Vec<D>::Zero();
+        down[D - 1] = -1.0;
+        if (!(w.gravity.norm() > 0.0) || w.gravity.normalized().dot(down) < 1.0 - 1e-12)
+          c.fail("model", "a reservoir holds a level: gravity must point down the last axis");
+        PiecewiseLinear target = level_schedule(c);
+        for (const auto& [t, level] : target.points())
+          if (!(level > lo[D - 1] && level <= hi[D - 1] - w.dx))
+            c.fail("level",
+                   "every level must lie above the zone's bottom and at least dx below "
+                   "its top");
+        return std::make_unique<Reservoir<D>>(c.string("name"), ctx.layer, lo, hi,
+                                              std::move(target), w.dx);
+      },
+      {ParamSpec::word("layer", "the fluid layer it holds"),
+       ParamSpec::vector("zone.min", "m", "D",
+                         "the zone's lower corner (its bottom below the "
+                         "level, in free water)"),
+       ParamSpec::vector("zone.max", "m", "D", "the upper corner (its top above the level)"),
+       ParamSpec::table("level", "the level held (m), or [[t, level], ...] piecewise linear")},
+      "holds a free-surface level by adding water on top of its zone and taking it off");
+}
+
+template void register_flow_boundaries<2>(FlowBoundaryRegistry<2>&);
+template void register_flow_boundaries<3>(FlowBoundaryRegistry<3>&);
 
 }  // namespace geosph

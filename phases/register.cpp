@@ -17,6 +17,9 @@ void register_phases(PhaseRegistry<D>& r) {
        {"viscosity.beta", "-", 0.0, 0.0, 1e300, "Monaghan artificial viscosity, quadratic"},
        {"xsph", "-", 0.001, 0.0, 1.0, "XSPH epsilon"},
        {"density_diffusion", "-", 0.1, 0.0, 1.0, "delta-SPH coefficient (0: off)"},
+       ParamSpec::choice("pore_pressure_gradient", {"plain", "normalised"}, "plain",
+                         "pore water's pressure force divided by the kernel's first moment where "
+                         "it is above 1, so that a linear pressure field has its own gradient"),
        ParamSpec::choice("density_diffusion_gradient", {"hydrostatic", "renormalised"},
                          "hydrostatic",
                          "what the diffusion leaves alone: rho0 g / c0^2 (Molteni & Colagrossi) or "

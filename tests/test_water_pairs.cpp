@@ -63,7 +63,9 @@ TEST(WaterPairs, PoreFormUsesMixtureVolumesAndTheIntrinsicDensity) {
   const auto pr = t.pair(0, 1);
   const double vol_j = t.L.m[1] / t.L.rho[1], rho_w0 = t.L.rho[0] / 0.4;
   const Vec<2> expected = -vol_j * (t.L.p[0] + t.L.p[1]) / rho_w0 * pr.grad_w;
-  EXPECT_LT((acc.a - expected).norm(), 1e-12 * expected.norm());
+  EXPECT_LT((acc.a + acc.pressure - expected).norm(), 1e-12 * expected.norm());
+  // The kernel's first moment, for the normalised form: -V_j x_ij . grad W.
+  EXPECT_NEAR(acc.moment, -vol_j * pr.xij.dot(pr.grad_w), 1e-15);
   // Continuity on the partial density: rho_i V_j v_ij . grad W.
   EXPECT_NEAR(acc.drho, t.L.rho[0] * vol_j * (t.L.v[0] - t.L.v[1]).dot(pr.grad_w), 1e-12);
 }
@@ -96,39 +98,73 @@ TEST(WaterPairs, RepulsiveWallIsMonaghans) {
   EXPECT_EQ(t.on(0, RepulsivePairs<2>{short_range}).a.norm(), 0.0);
 }
 
-// Hydrostatic water on a lattice: away from its edges the pressure gradient holds the weight,
-// in the free form and in the pore form at n = 1 alike.
-TEST(WaterPairs, FreeAndPoreFormsHoldHydrostaticWater) {
-  const char* text = R"(name: column
+// A 1 m water column on a lattice (dx 0.1) at rest, its rates evaluated once as built; then
+// again as pore water of porosity 1 (free water in the pore form). `keys` go into the phase.
+struct Column {
+  std::unique_ptr<Case<2>> cs;
+  std::vector<Vec<2>> free_form;  // the accelerations in the free form
+  explicit Column(const std::string& keys) {
+    const std::string text = R"(name: column
 particles: {dx: 0.1}
 gravity: [0, -9.81]
 time: {end: 0.1}
 phases:
-  - {name: water, model: water, eos: {model: tait, sound_speed: 20}, viscosity: {alpha: 0},
-     density_diffusion: 0, blocks: [{min: [0, 0], max: [1, 1]}]}
+  - {name: water, model: water, viscosity: {alpha: 0}, density_diffusion: 0, )" +
+                             keys + R"(, blocks: [{min: [0, 0], max: [1, 1]}]}
 )";
-  auto cs = build_case<2>(Config::load_string(text, "column.yaml"), builtin_registries<2>());
-  auto& w = cs->sim.world;
-  WaterPhase<2>* water = nullptr;
-  for (auto& c : cs->sim.components)
-    if (auto* p = dynamic_cast<WaterPhase<2>*>(c.get())) water = p;
-  ASSERT_NE(water, nullptr);
-  cs->sim.initialize();
-  auto& L = w.layers[0];
-  const std::vector<Vec<2>> free_form = L.a;
-  L.add_scalar(kPorosity, 1.0);  // porosity 1 everywhere: pore water that is free water
-  water->make_porous();
-  for (auto& a : L.a) a.setZero();
-  water->pressure(w);
-  water->rates(w);
+    cs = build_case<2>(Config::load_string(text, "column.yaml"), builtin_registries<2>());
+    cs->sim.initialize();
+    free_form = water_layer().a;
+  }
+  ParticleSet<2>& water_layer() { return cs->sim.world.layers[0]; }
+  void as_pore_water() {
+    WaterPhase<2>* water = nullptr;
+    for (auto& c : cs->sim.components)
+      if (auto* p = dynamic_cast<WaterPhase<2>*>(c.get())) water = p;
+    ASSERT_NE(water, nullptr);
+    auto& L = water_layer();
+    L.add_scalar(kPorosity, 1.0);
+    water->make_porous();
+    for (auto& a : L.a) a.setZero();
+    water->pressure(cs->sim.world);
+    water->rates(cs->sim.world);
+  }
+  static bool inside(const Vec<2>& x) {
+    return x[0] > 0.3 && x[0] < 0.7 && x[1] > 0.3 && x[1] < 0.7;
+  }
+};
+
+// Hydrostatic water on a lattice: away from its edges the pressure gradient holds the weight,
+// in the free form and in the pore form at n = 1 alike.
+TEST(WaterPairs, FreeAndPoreFormsHoldHydrostaticWater) {
+  Column col("eos: {model: tait, sound_speed: 20}");
+  col.as_pore_water();
+  const auto& L = col.water_layer();
   int inside = 0;
   for (std::size_t i = 0; i < L.size(); ++i) {
-    const Vec<2> x = L.x[i];
-    if (!(x[0] > 0.3 && x[0] < 0.7 && x[1] > 0.3 && x[1] < 0.7)) continue;
+    if (!Column::inside(L.x[i])) continue;
     ++inside;
-    EXPECT_LT(free_form[i].norm(), 0.02 * 9.81) << x.transpose();
-    EXPECT_LT(L.a[i].norm(), 0.02 * 9.81) << x.transpose();
-    EXPECT_LT((L.a[i] - free_form[i]).norm(), 0.01 * 9.81) << x.transpose();
+    EXPECT_LT(col.free_form[i].norm(), 0.02 * 9.81) << L.x[i].transpose();
+    EXPECT_LT(L.a[i].norm(), 0.02 * 9.81) << L.x[i].transpose();
+    EXPECT_LT((L.a[i] - col.free_form[i]).norm(), 0.01 * 9.81) << L.x[i].transpose();
   }
   EXPECT_EQ(inside, 16);
+}
+
+// The same lattice as pore water: plain, the pressure force is the kernel's first moment
+// (1.0105 at h = 1.3 dx) times the weight, so water at rest is pushed up by 1 % of g; normalised
+// by that moment, a linear pressure field holds the weight to 1e-3 g (a stiff water, so that the
+// placed pressure rho0 g d is the weight of its own column to 3e-4).
+TEST(WaterPairs, NormalisedPoreFormHoldsALinearPressureExactly) {
+  auto inside_acceleration = [](const std::string& form) {
+    Column col("eos: {model: tait, sound_speed: 200}, pore_pressure_gradient: " + form);
+    col.as_pore_water();
+    const auto& L = col.water_layer();
+    double worst = 0.0;
+    for (std::size_t i = 0; i < L.size(); ++i)
+      if (Column::inside(L.x[i])) worst = std::max(worst, L.a[i].norm());
+    return worst;
+  };
+  EXPECT_GT(inside_acceleration("plain"), 0.008 * 9.81);
+  EXPECT_LT(inside_acceleration("normalised"), 1e-3 * 9.81);
 }

@@ -8,8 +8,10 @@
 #include <sstream>
 
 #include "boundaries/crossing_monitor.hpp"
+#include "boundaries/reservoir.hpp"
 #include "boundaries/wall_geometry.hpp"
 #include "core/lattice.hpp"
+#include "core/piecewise_linear.hpp"
 #include "core/schedule.hpp"
 
 namespace geosph {
@@ -378,6 +380,25 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
         b.fail("pressure",
                "only a fluid layer's block starts at a pressure; layer '" + name +
                    "' is not a fluid (a soil block's stress comes from initial_stress)");
+      // A fluid block may start from a piezometric head instead of its own top: a level (m), or
+      // [[height, head], ...] piecewise linear in height (the head falling through a plug).
+      std::vector<std::array<double, 2>> head;
+      if (b.has("head")) {
+        if (!e.phase->fluid())
+          b.fail("head", "only a fluid layer's block starts from a head; layer '" + name +
+                             "' is not a fluid (a soil block's stress comes from initial_stress)");
+        if (!b.node()["head"].IsSequence()) {
+          head.push_back({lo[D - 1], b.number("head")});
+        } else {
+          for (const auto& row : b.table("head", 2)) head.push_back({row[0], row[1]});
+          if (head.empty()) b.fail("head", "needs at least one [height, head] point");
+          for (std::size_t k = 1; k < head.size(); ++k)
+            if (!(head[k][0] > head[k - 1][0]))
+              b.fail("head", "heights must increase from point to point");
+        }
+      }
+      const PiecewiseLinear head_at(head.empty() ? std::vector<std::array<double, 2>>{{0.0, 0.0}}
+                                                 : head);
       // An optional ground profile [[x, height], ...]: only particles below it are kept (a slope).
       std::vector<std::vector<double>> surface;
       if (b.has("surface")) {
@@ -400,6 +421,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
           top = std::min(top, surface[k - 1][1] + s * (surface[k][1] - surface[k - 1][1]));
           if (x[D - 1] > top) continue;
         }
+        if (!head.empty()) top = head_at.at(x[D - 1]);
         e.placed.push_back({x, v, top, pressure});
       }
     }
@@ -514,11 +536,31 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     loads.push_back(reg.loads.create(model, lc, world));
     lc.done();
   }
+  // Flow boundaries act on a fluid layer's particles between steps (a held reservoir level).
+  std::vector<std::unique_ptr<Component<D>>> boundaries;
+  for (const auto& bc : root.list("boundaries")) {
+    const std::string name = bc.string("name");
+    check_name<D>(bc, "name", name);
+    if (!load_names.insert(name).second)
+      bc.fail("name", "two loads or boundaries named '" + name + "'");
+    const std::string model = bc.string("model");
+    if (!reg.boundaries.contains(model)) bc.fail("model", reg.boundaries.unknown_message(model));
+    PhaseEntry& e = phases[phase_named(bc, "layer", bc.string("layer"), names)];
+    if (!e.phase->fluid()) bc.fail("layer", "layer '" + e.name + "' is not a fluid");
+    FlowBoundaryContext<D> ctx{world, e.phase->layer(), *e.phase->fluid()};
+    auto made = reg.boundaries.create(model, bc, ctx);
+    const FlowBoundary<D>* fb = made.get();
+    for (const auto& [key, value] : fb->totals())
+      cs->counters.push_back({name + "_" + key, [fb, k = key] { return fb->totals().at(k); }});
+    boundaries.push_back(std::move(made));
+    bc.done();
+  }
   // The walls' components are first in the list (their factories added them), then the
-  // couplings, the loads, the phases and the crossing monitors of thin walls (a leak through a
-  // sheet pile).
+  // couplings, the loads, the flow boundaries, the phases and the crossing monitors of thin walls
+  // (a leak through a sheet pile).
   for (auto& c : couplings) sim.components.push_back(std::move(c));
   for (auto& c : loads) sim.components.push_back(std::move(c));
+  for (auto& c : boundaries) sim.components.push_back(std::move(c));
   for (auto& e : phases) sim.components.push_back(std::move(e.phase));
   if constexpr (D == 2) {
     for (const auto& t : thin_walls)

@@ -12,6 +12,7 @@ void register_builtins(Registries<D>& r) {
   register_soil_models(r.soil_models);
   register_walls<D>(r.walls);
   register_loads<D>(r.loads);
+  register_flow_boundaries<D>(r.boundaries);
   register_seepage_laws(r.seepage_laws);
   register_probes<D>(r.probes);
   register_results(r.results);

@@ -1,6 +1,7 @@
 // Every registry of models a case can name, filled with the built-ins by register_builtins().
 #pragma once
 
+#include "boundaries/flow_boundary_model.hpp"
 #include "boundaries/load_model.hpp"
 #include "boundaries/wall_model.hpp"
 #include "constitutive/eos/equation_of_state.hpp"
@@ -25,6 +26,7 @@ struct Registries {
   SoilModelRegistry soil_models{"soil model"};
   WallRegistry<D> walls{"wall model"};
   LoadRegistry<D> loads{"load model"};
+  FlowBoundaryRegistry<D> boundaries{"boundary model"};
   SeepageLawRegistry seepage_laws{"seepage model"};
   ProbeRegistry<D> probes{"probe"};
   ResultRegistry results{"result"};

@@ -130,6 +130,7 @@ std::string describe_models(const std::vector<std::string>& plugins) {
   describe(os, r.soil_models);
   describe(os, r.walls);
   describe(os, r.loads);
+  describe(os, r.boundaries);
   describe(os, r.seepage_laws);
   describe(os, r.probes);
   describe(os, r.results);

@@ -12,7 +12,11 @@ void register_couplings(CouplingRegistry<D>& r) {
         return make_seepage_coupling<D>(c, ctx);
       },
       {ParamSpec::words("between", "the layers it joins: [soil layer, water layer]"),
-       ParamSpec::table("law", "a seepage law {model: darcy, ...}")},
+       ParamSpec::table("law", "a seepage law {model: darcy, ...}"),
+       ParamSpec::choice("drag_porosity", {"soil", "water"}, "soil",
+                         "the n of each pair's drag: the soil particle's, or the porosity "
+                         "interpolated at the water particle (kernel-smeared faces of a soil "
+                         "body then resist as its inside)")},
       "saturated soil and pore water as overlapping layers: porosity, pore pressure, buoyancy, "
       "implicit drag from a seepage law");
 }

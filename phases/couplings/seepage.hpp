@@ -4,7 +4,11 @@
 // particle the Shepard-interpolated pore pressure and the buoyancy -grad p_w / rho_s in difference
 // form, and couples the two velocities by the drag R = n^2 gamma_w (1 / k + b n |v_w - v_s|)
 // (v_w - v_s) per unit mixture volume (+R on the soil, -R on the water), a kernel sum over
-// partner particles, with k and b from the seepage law at each soil particle (Darcy: b = 0).
+// pairs with k and b from the seepage law at the soil particle (Darcy: b = 0) and n the soil
+// particle's porosity, or (drag_porosity: water) the porosity interpolated at the water particle:
+// the water then loses g q / k times the soil's kernel cover of head per metre, whose integral
+// through a soil body is its length, so a plug's kernel-smeared faces resist as the rest of it
+// (with the soil's n the faces fall short by (n / n_w)^2 where the water's n_w rises to 1).
 // The drag is stiff (explicit steps need (beta_w + beta_s) dt < 2), so it is applied implicitly
 // over the time scheme's coming velocity update toward the partner's current velocity: stable at
 // any dt, and exact in the steady state (the Darcy flux); momentum is conserved to O(dt^2).
@@ -26,6 +30,7 @@ namespace geosph {
 struct SeepageParameters {
   double grain_density = 2650.0;  // rho_s, kg/m^3
   double water_density = 1000.0;  // rho_w, kg/m^3
+  bool water_porosity = false;    // the drag's n from the water particle, not the soil's
 };
 
 // The soil's pore-pressure field: Shepard-interpolated from the water at each soil particle.
@@ -96,7 +101,7 @@ class SeepageCoupling final : public Component<D> {
                      fields_of(soil, {"x", "rho"}),
                      {soil + "." + kPorePressure, soil + ".a", "seepage.soil_drag"},
                      [this](World<D>& world) { soil_side(world); }};
-    at_soil.from(water, {"x", "v", "m", "rho", "p"});
+    at_soil.from(water, {"x", "v", "m", "rho", "p", kPorosity});
     for (std::size_t k : water_walls_) at_soil.from(w.layers[k].name(), {"x", "m", "rho", "p"});
     return {std::move(law), std::move(at_water), std::move(at_soil)};
   }
@@ -147,11 +152,14 @@ class SeepageCoupling final : public Component<D> {
     auto& Wt = w.layers[water_];
     auto& S = w.layers[soil_];
     water_drag_.resize(Wt.owned());
-    const WaterSide in{Wt.scalar(kPorosity), water_drag_};
+    const WaterSide in{Wt.scalar(kPorosity), water_drag_, p_.water_porosity};
     using FromSoil = typename WaterSide::template FromSoil<Inertial>;
-    const FromSoil from_soil{&Wt, darcy_factor_.data(),
+    const FromSoil from_soil{&Wt,
+                             darcy_factor_.data(),
                              Inertial ? S.scalar(kInertialCoefficient).data() : nullptr,
-                             p_.grain_density, p_.water_density * kStandardGravity};
+                             p_.grain_density,
+                             p_.water_density * kStandardGravity,
+                             p_.water_porosity};
     SourcesOf<D, FromSoil> soil{{{soil_, &S}, from_soil}};
     SourcesOf<D, typename WaterSide::FromWall> walls;
     for (std::size_t k : walls_) walls.push_back({{k, &w.layers[k]}, {}});
@@ -177,8 +185,10 @@ class SeepageCoupling final : public Component<D> {
                   darcy_factor_.data(),
                   Inertial ? S.scalar(kInertialCoefficient).data() : nullptr,
                   p_.grain_density,
-                  p_.water_density * kStandardGravity};
-    SourcesOf<D, typename Side::FromWater> water{{{water_, &Wt}, {}}};
+                  p_.water_density * kStandardGravity,
+                  p_.water_porosity};
+    SourcesOf<D, typename Side::FromWater> water{
+        {{water_, &Wt}, {p_.water_porosity ? Wt.scalar(kPorosity).data() : nullptr}}};
     SourcesOf<D, typename Side::FromWall> walls;
     for (std::size_t k : water_walls_) walls.push_back({{k, &w.layers[k]}, {}});
     gather<D>(w.neighbours, soil_, S, w.kernel, ss, water, walls);
@@ -257,13 +267,14 @@ class SeepageCoupling final : public Component<D> {
   }
 
   // Soil i from water j: pore pressure (Shepard), buoyancy -(1/rho_s) sum V_j (p_j - p_i) grad W,
-  // drag n_i^2 gamma_w (1 / k_i + b_i n_i |v_w - v_i|) sum V_j W toward the mean water velocity
-  // v_w = sum V_j v_j W / sum V_j W. (k is a hydraulic conductivity: gamma_w takes standard
-  // gravity whatever the case's body force, so a test without gravity still drains.)
+  // drag gamma_w (1 / k_i) sum n_j^2 V_j W (+ gamma_w b_i |v_w - v_i| sum n_j^3 V_j W) toward the
+  // same-weighted water velocity v_w, n_j the water particle's porosity. (k is a hydraulic
+  // conductivity: gamma_w takes standard gravity whatever the case's body force, so a test
+  // without gravity still drains.)
   template <bool Inertial>
   struct SoilSide {
     struct Acc {
-      double cover = 0.0, pw = 0.0, drag_cover = 0.0, wall_cover = 0.0;
+      double cover = 0.0, pw = 0.0, drag_cover = 0.0, inertial_cover = 0.0, wall_cover = 0.0;
       Vec<D> p_grad = Vec<D>::Zero(), grad = Vec<D>::Zero(), vw = Vec<D>::Zero();
     };
     ParticleSet<D>& soil;
@@ -272,6 +283,7 @@ class SeepageCoupling final : public Component<D> {
     const double* darcy_factor;  // gamma_w / k
     const double* inertial;      // b; null unless Inertial
     double grain_density, gamma_w;
+    bool water_porosity;
     Acc initialize(std::size_t) const { return {}; }
     // The pore pressure field from water and walls alike.
     static double pressure_sums(Acc& acc, const Source<D>& s, std::uint32_t j, const Pair<D>& pr) {
@@ -284,11 +296,15 @@ class SeepageCoupling final : public Component<D> {
       return vol;
     }
     struct FromWater {
+      const double* porosity;  // of the water particles; null: the pair's n is the soil's
       void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
                     const Pair<D>& pr) const {
         const double vol = pressure_sums(acc, s, j, pr);
-        acc.drag_cover += vol * pr.w;
-        acc.vw += vol * pr.w * s.set->v[j];
+        const double n = porosity ? porosity[j] : 1.0;
+        const double weight = n * n * vol * pr.w;
+        acc.drag_cover += weight;
+        if constexpr (Inertial) acc.inertial_cover += n * weight;
+        acc.vw += weight * s.set->v[j];
       }
     };
     // A wall's pressure; its cover continues the pore water into it.
@@ -307,31 +323,34 @@ class SeepageCoupling final : public Component<D> {
       const double p = acc.pw / acc.cover;
       pore_pressure[i] = p;
       soil.a[i] -= (acc.p_grad - p * acc.grad) / grain_density;
-      const double n = 1.0 - soil.rho[i] / grain_density;
       if (!(acc.drag_cover > 0.0)) {
         drag[i] = {};
         return;
       }
       const Vec<D> water_velocity = acc.vw / acc.drag_cover;
-      double factor = darcy_factor[i];
+      // The soil particle's own n where the pair's n is not the water's.
+      const double n = water_porosity ? 1.0 : 1.0 - soil.rho[i] / grain_density;
+      double coefficient = n * n * darcy_factor[i] * acc.drag_cover;
       if constexpr (Inertial)
-        factor += gamma_w * inertial[i] * n * (water_velocity - soil.v[i]).norm();
-      drag[i] = Drag{n * n * factor * acc.drag_cover, water_velocity};
+        coefficient += n * n * n * gamma_w * inertial[i] * (water_velocity - soil.v[i]).norm() *
+                       acc.inertial_cover;
+      drag[i] = Drag{coefficient, water_velocity};
     }
   };
 
   // Water i from soil j: the porosity n_i = 1 - sum V_j (1 - n_j) W, and the drag
-  // sum n_j^2 gamma_w / k V_j W toward the same-weighted soil velocity (the soil particle's
-  // porosity on both sides of a pair). Walls that hold both layers count as soil of the
-  // porosity around them: without it the porosity rises at a base, the drag there is a kernel's
-  // deficit weaker and the water short-cuts along the wall.
+  // n_i^2 gamma_w sum (1 / k_j + b_j n_i |v_i - v_j|) V_j W toward the same-weighted soil
+  // velocity (the water particle's porosity on both sides of a pair). Walls that hold both layers
+  // count as soil of the porosity around them: without it the porosity rises at a base, the drag
+  // there is a kernel's deficit weaker and the water short-cuts along the wall.
   struct WaterSide {
     struct Acc {
-      double solid = 0.0, c = 0.0, soil_cover = 0.0, wall_cover = 0.0;
-      Vec<D> cv = Vec<D>::Zero();
+      double solid = 0.0, darcy = 0.0, inertial = 0.0, soil_cover = 0.0, wall_cover = 0.0;
+      Vec<D> darcy_v = Vec<D>::Zero(), inertial_v = Vec<D>::Zero();
     };
     std::vector<double>& porosity;
     std::vector<Drag>& drag;
+    bool water_porosity;
     Acc initialize(std::size_t) const { return {}; }
     template <bool Inertial>
     struct FromSoil {
@@ -339,18 +358,24 @@ class SeepageCoupling final : public Component<D> {
       const double* darcy_factor;  // gamma_w / k of each soil particle
       const double* inertial;      // b of each soil particle; null unless Inertial
       double grain_density, gamma_w;
+      bool water_porosity;
       void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
                     const Pair<D>& pr) const {
         const auto& o = *s.set;
         const double vw = o.m[j] / o.rho[j] * pr.w;
-        const double n = 1.0 - o.rho[j] / grain_density;
-        double factor = darcy_factor[j];
-        if constexpr (Inertial) factor += gamma_w * inertial[j] * n * (water->v[i] - o.v[j]).norm();
-        const double c = n * n * factor * vw;
         acc.soil_cover += vw;
         acc.solid += vw * o.rho[j] / grain_density;  // V_j (1 - n_j) W, 1 - n_j = rho_j / rho_s
-        acc.c += c;
-        acc.cv += c * o.v[j];
+        const double n = 1.0 - o.rho[j] / grain_density;
+        const double weight = water_porosity ? vw : n * n * vw;
+        const double c = darcy_factor[j] * weight;
+        acc.darcy += c;
+        acc.darcy_v += c * o.v[j];
+        if constexpr (Inertial) {
+          const double b = gamma_w * inertial[j] * (water->v[i] - o.v[j]).norm() *
+                           (water_porosity ? 1.0 : n) * weight;
+          acc.inertial += b;
+          acc.inertial_v += b * o.v[j];
+        }
       }
     };
     struct FromWall {
@@ -362,13 +387,16 @@ class SeepageCoupling final : public Component<D> {
     void update(std::size_t i, const Acc& acc) const {
       double solid = acc.solid;
       if (acc.soil_cover > 0.0) solid += acc.wall_cover * acc.solid / acc.soil_cover;
-      porosity[i] = std::clamp(1.0 - solid, 0.01, 1.0);
-      if (!(acc.c > 0.0)) {
+      const double n = std::clamp(1.0 - solid, 0.01, 1.0);
+      porosity[i] = n;
+      const double m = water_porosity ? n : 1.0;  // the pair's n, if not the soil particle's
+      const double c = acc.darcy + m * acc.inertial;
+      if (!(c > 0.0)) {
         drag[i] = {};
         return;
       }
       const double extend = 1.0 + acc.wall_cover / acc.soil_cover;
-      drag[i] = {extend * acc.c, acc.cv / acc.c};
+      drag[i] = {extend * m * m * c, (acc.darcy_v + m * acc.inertial_v) / c};
     }
   };
 

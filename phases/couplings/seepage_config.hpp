@@ -49,6 +49,7 @@ std::unique_ptr<SeepageCoupling<D>> make_seepage_coupling(const Config& c,
   SeepageParameters p;
   p.grain_density = soil->grain_density();
   p.water_density = water->reference_density();
+  p.water_porosity = c.choice("drag_porosity", "soil", {"soil", "water"}) == "water";
   // Walls that hold both layers continue the soil's porosity into themselves.
   std::vector<std::size_t> soil_walls;
   for (const auto& held : ctx.walls)

@@ -29,6 +29,8 @@ std::unique_ptr<WaterPhase<D>> make_water_phase(const Config& c, World<D>& w, st
   p.density_diffusion = c.number("density_diffusion", 0.1, Range::closed(0.0, 1.0));
   p.renormalised_diffusion = c.choice("density_diffusion_gradient", "hydrostatic",
                                       {"hydrostatic", "renormalised"}) == "renormalised";
+  p.normalised_pressure_gradient =
+      c.choice("pore_pressure_gradient", "plain", {"plain", "normalised"}) == "normalised";
   p.wall_no_slip = c.choice("wall_slip", "no_slip", {"no_slip", "free_slip"}) == "no_slip";
   p.hydrostatic_start =
       c.choice("initial_pressure", "hydrostatic", {"hydrostatic", "none"}) == "hydrostatic";

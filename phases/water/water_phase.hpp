@@ -38,6 +38,11 @@ struct WaterParameters {
   bool renormalised_diffusion = false;
   bool wall_no_slip = true;       // artificial viscosity acts against dummy walls too
   bool hydrostatic_start = true;  // initial density from the hydrostatic pressure below the top
+  // Pore water: the pressure force divided by the kernel's first moment where it exceeds 1
+  // (1.0105 on a full lattice at h = 1.3 dx), so a linear pressure has its own gradient. Plain,
+  // water at rest carries 1/1.0105 of the hydrostatic gradient, and a seepage gradient reads
+  // about 0.01 too high against the flux it drives (opt-in: docs/VALIDATION.md, Darcy plug).
+  bool normalised_pressure_gradient = false;
 };
 
 template <int D>
@@ -205,6 +210,9 @@ struct WaterAcc {
   Vec<D> a = Vec<D>::Zero();
   Vec<D> shift = Vec<D>::Zero();
   double drho = 0.0;
+  // Pore water: the pressure force and the kernel's first moment -sum V_j x_ij . grad W / D.
+  Vec<D> pressure = Vec<D>::Zero();
+  double moment = 0.0;
 };
 
 template <int D>
@@ -212,9 +220,11 @@ struct WaterRates {
   ParticleSet<D>& self;
   std::vector<Vec<D>>& xsph;  // the layer's XSPH velocity correction
   Vec<D> gravity;
+  bool normalise;  // the pore pressure force by the kernel's first moment above 1
   WaterAcc<D> initialize(std::size_t) const { return {}; }
   void update(std::size_t i, const WaterAcc<D>& acc) const {
-    self.a[i] += acc.a + gravity;
+    const double moment = normalise ? std::max(1.0, acc.moment / D) : 1.0;
+    self.a[i] += acc.a + acc.pressure / moment + gravity;
     self.drho[i] += acc.drho;
     xsph[i] += acc.shift;
   }
@@ -289,12 +299,11 @@ struct PoreWaterPairs {
     const double vol_j = o.m[j] / rho_j;
     const double rho_wi = rho_i / n_i, rho_wj = rho_j / n_j;
     const Vec<D> vij = self.v[i] - o.v[j];
-    double coeff = (o.p[j] + self.p[i]) / rho_wi;
+    acc.pressure -= vol_j * (o.p[j] + self.p[i]) / rho_wi * pr.grad_w;
+    acc.moment -= vol_j * pr.xij.dot(pr.grad_w);
     const double vx = vij.dot(pr.xij);
-    if (vx < 0.0 && (Fluid || prm.wall_no_slip)) {
-      coeff += monaghan_rho_pi(vx, pr.r, c.h, c.c0, prm.alpha, prm.beta);
-    }
-    acc.a -= vol_j * coeff * pr.grad_w;
+    if (vx < 0.0 && (Fluid || prm.wall_no_slip))
+      acc.a -= vol_j * monaghan_rho_pi(vx, pr.r, c.h, c.c0, prm.alpha, prm.beta) * pr.grad_w;
     acc.drho += rho_i * vol_j * vij.dot(pr.grad_w);
     if constexpr (Fluid) {
       acc.shift -= prm.xsph * vol_j * pr.w * vij;
@@ -325,7 +334,8 @@ struct RepulsivePairs {
 template <int D>
 void WaterPhase<D>::rates(World<D>& w) {
   auto& L = w.layers[layer_];
-  const WaterRates<D> dest{L, L.vector(kXsphVelocity), w.gravity};
+  const WaterRates<D> dest{L, L.vector(kXsphVelocity), w.gravity,
+                           porous_ && params_.normalised_pressure_gradient};
   const WaterPairContext<D> c{&L,
                               &params_,
                               porous_ ? L.scalar(kPorosity).data() : nullptr,

@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "core/free_surface.hpp"
 #include "core/run/probes/probe.hpp"
 
 namespace geosph {
@@ -19,12 +20,8 @@ bool inside_box(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi) {
   return !((x.array() < lo.array()).any() || (x.array() > hi.array()).any());
 }
 
-// Height of the free surface of a layer above a horizontal position: where the kernel sum of
-// the layer's volume c(z) = sum_j V_j W(x - x_j) on the vertical line falls to half its largest
-// value there (the bulk's, or the bulk's as far as a wall cuts the kernel), searched down from
-// above the highest particle near the line. A lattice's top row gives its cells' top, z + dx/2,
-// at any position across the columns, and a stray drop or two does not reach half the bulk's
-// sum. Averaged over lines at most dx/2 apart across a band when one is given.
+// The free-surface height (core/free_surface.hpp) on a vertical line, averaged over lines at
+// most dx/2 apart across a band when one is given.
 template <int D>
 class SurfaceHeightProbe final : public Probe<D> {
  public:
@@ -35,10 +32,6 @@ class SurfaceHeightProbe final : public Probe<D> {
   }
 
  private:
-  struct Near {
-    double z, lateral2, volume;
-  };
-
   template <class Kern>
   double averaged(const World<D>& w, const Kern& kernel) const {
     const int per_side = band_ > 0.0 ? static_cast<int>(std::ceil(band_ / dx_)) : 0;
@@ -61,45 +54,7 @@ class SurfaceHeightProbe final : public Probe<D> {
 
   template <class Kern>
   double at_line(const World<D>& w, const Kern& kernel, const Vec<D - 1>& a) const {
-    const auto& L = w.layers[layer_];
-    const double support = kernel.support();
-    std::vector<Near> near;
-    double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
-    for (std::size_t i = 0; i < L.owned(); ++i) {
-      double r2 = 0.0;
-      for (int d = 0; d < D - 1; ++d) r2 += (L.x[i][d] - a[d]) * (L.x[i][d] - a[d]);
-      if (r2 >= support * support) continue;
-      const double z = L.x[i][D - 1];
-      near.push_back({z, r2, L.m[i] / L.rho[i]});
-      z_lo = std::min(z_lo, z);
-      z_hi = std::max(z_hi, z);
-    }
-    if (near.empty()) return std::numeric_limits<double>::quiet_NaN();
-    // Sorted by height, so that c(z) sums only the particles within the support of z.
-    std::sort(near.begin(), near.end(), [](const Near& p, const Near& q) { return p.z < q.z; });
-    auto c = [&](double z) {
-      auto it = std::lower_bound(near.begin(), near.end(), z - support,
-                                 [](const Near& n, double v) { return n.z < v; });
-      double s = 0.0;
-      for (; it != near.end() && it->z <= z + support; ++it)
-        s += it->volume * kernel.w(std::sqrt(it->lateral2 + (z - it->z) * (z - it->z)));
-      return s;
-    };
-    const double dz = 0.25 * dx_;
-    double c_max = 0.0;
-    for (double z = z_lo; z <= z_hi + dz; z += dz) c_max = std::max(c_max, c(z));
-    const double half = 0.5 * c_max;
-    // Down from above the kernel's reach to the first sample at half the bulk's sum, then bisect.
-    double above = z_hi + support, below = above;
-    while (below > z_lo - support && c(below) < half) {
-      above = below;
-      below -= dz;
-    }
-    for (int k = 0; k < 40 && above - below > 1e-6 * dx_; ++k) {
-      const double mid = 0.5 * (above + below);
-      (c(mid) < half ? above : below) = mid;
-    }
-    return 0.5 * (above + below);
+    return free_surface_height<D>(w.layers[layer_], nullptr, kernel, a, dx_);
   }
 
   std::size_t layer_;
@@ -145,6 +100,32 @@ class PressureProbe final : public Probe<D> {
         },
         w.kernel);
     return sw > 0.0 ? spw / sw : 0.0;
+  }
+
+ private:
+  std::size_t layer_;
+  Vec<D> at_;
+};
+
+// The kernel sum of a layer's particle volumes at a point, sum_j (m_j / rho_j) W: 1 inside a
+// layer whose volumes tile its space, below 1 where the particles are denser than their volumes
+// say (a density carried off by diffusion, not by motion), about 1/2 at a free surface.
+template <int D>
+class KernelSumProbe final : public Probe<D> {
+ public:
+  KernelSumProbe(std::string name, std::size_t layer, Vec<D> at)
+      : Probe<D>(std::move(name)), layer_(layer), at_(at) {}
+  double sample(const World<D>& w) const override {
+    const auto& L = w.layers[layer_];
+    double sum = 0.0;
+    std::visit(
+        [&](const auto& k) {
+          w.neighbours.visit(at_, layer_, L.x, [&](std::uint32_t j, const Vec<D>&, double r2) {
+            sum += k.w(std::sqrt(r2)) * L.m[j] / L.rho[j];
+          });
+        },
+        w.kernel);
+    return sum;
   }
 
  private:
@@ -340,28 +321,44 @@ class FieldMeanProbe final : public Probe<D> {
   Vec<D> lo_, hi_;
 };
 
-// Darcy flux of a fluid layer through a box, q = mean of n v (the porosity n where the layer
-// carries it, 1 otherwise) along the vertical axis (upward positive), m/s.
+// Darcy flux of a fluid layer through a box along the vertical axis (upward positive), m/s:
+// q = sum V_i n_i (v_i - v_s) / sum V_i over the layer's particles in the box, V = m / rho the
+// mixture volume, n the porosity where the layer carries it (1 otherwise), v_s the
+// volume-weighted mean velocity of the solid layer in the box when one is named (else 0).
 template <int D>
 class DarcyFluxProbe final : public Probe<D> {
  public:
-  DarcyFluxProbe(std::string name, std::size_t layer, Vec<D> lo, Vec<D> hi)
-      : Probe<D>(std::move(name)), layer_(layer), lo_(lo), hi_(hi) {}
+  static constexpr std::size_t kNoSolid = static_cast<std::size_t>(-1);
+  DarcyFluxProbe(std::string name, std::size_t layer, Vec<D> lo, Vec<D> hi,
+                 std::size_t solid = kNoSolid)
+      : Probe<D>(std::move(name)), layer_(layer), solid_(solid), lo_(lo), hi_(hi) {}
   double sample(const World<D>& w) const override {
     const auto& L = w.layers[layer_];
     const double* n = L.has_scalar(kPorosity) ? L.scalar(kPorosity).data() : nullptr;
-    double q = 0.0;
-    std::size_t count = 0;
+    const double v_solid = solid_ == kNoSolid ? 0.0 : mean_velocity(w.layers[solid_]);
+    double q = 0.0, volume = 0.0;
     for (std::size_t i = 0; i < L.owned(); ++i) {
       if (!inside_box<D>(L.x[i], lo_, hi_)) continue;
-      q += (n ? n[i] : 1.0) * L.v[i][D - 1];
-      ++count;
+      const double vol = L.m[i] / L.rho[i];
+      q += vol * (n ? n[i] : 1.0) * (L.v[i][D - 1] - v_solid);
+      volume += vol;
     }
-    return count ? q / static_cast<double>(count) : 0.0;
+    return volume > 0.0 ? q / volume : 0.0;
   }
 
  private:
-  std::size_t layer_;
+  double mean_velocity(const ParticleSet<D>& S) const {
+    double v = 0.0, volume = 0.0;
+    for (std::size_t i = 0; i < S.owned(); ++i) {
+      if (!inside_box<D>(S.x[i], lo_, hi_)) continue;
+      const double vol = S.m[i] / S.rho[i];
+      v += vol * S.v[i][D - 1];
+      volume += vol;
+    }
+    return volume > 0.0 ? v / volume : 0.0;
+  }
+
+  std::size_t layer_, solid_;
   Vec<D> lo_, hi_;
 };
 

@@ -135,6 +135,14 @@ void register_probes(ProbeRegistry<D>& r) {
       },
       {ParamSpec::vector("at", "m", "D", "point")}, "Shepard-interpolated pressure at a point");
   r.add(
+      "kernel_sum",
+      [](const Config& c, const World<D>& w) -> Ptr {
+        const auto layer = probe_layer(c, w);
+        return std::make_unique<KernelSumProbe<D>>(c.string("name"), layer, c.vec<D>("at"));
+      },
+      {ParamSpec::vector("at", "m", "D", "point")},
+      "kernel sum of the layer's particle volumes at a point (1 where they tile the space)");
+  r.add(
       "hydrostatic_error",
       [](const Config& c, const World<D>& w) -> Ptr {
         const auto layer = probe_layer(c, w);
@@ -250,11 +258,20 @@ void register_probes(ProbeRegistry<D>& r) {
         const Vec<D> lo = c.vec<D>("min"), hi = c.vec<D>("max");
         for (int d = 0; d < D; ++d)
           if (!(hi[d] > lo[d])) c.fail("max", "must be above min on every axis");
-        return std::make_unique<DarcyFluxProbe<D>>(c.string("name"), layer, lo, hi);
+        std::size_t solid = DarcyFluxProbe<D>::kNoSolid;
+        if (c.has("relative_to")) {
+          const std::string s = c.string("relative_to");
+          if (!w.has_layer(s)) c.fail("relative_to", "no layer named '" + s + "'");
+          solid = w.layer_index(s);
+        }
+        return std::make_unique<DarcyFluxProbe<D>>(c.string("name"), layer, lo, hi, solid);
       },
       {ParamSpec::vector("min", "m", "D", "box corner"),
-       ParamSpec::vector("max", "m", "D", "the box's other corner")},
-      "Darcy flux q = mean of n v_vertical of a fluid layer over a box (upward positive), m/s");
+       ParamSpec::vector("max", "m", "D", "the box's other corner"),
+       ParamSpec::word("relative_to", "the soil layer whose mean velocity in the box is taken off",
+                       "none: v_s = 0")},
+      "Darcy flux q = sum V n (v - v_s) / sum V of a fluid layer over a box, vertical (upward "
+      "positive), m/s");
   r.add(
       "geostatic_error",
       [](const Config& c, const World<D>& w) -> Ptr {

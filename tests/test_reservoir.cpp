@@ -1,0 +1,105 @@
+// The reservoir boundary: it holds a tank's level within dx/2 of a target that rises and falls
+// along a table (the level read by the surface_height probe, independently of its own count),
+// accounts for the water it lets in and out, and refuses zones and levels it cannot hold.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "apps/case/case_builder.hpp"
+#include "boundaries/reservoir.hpp"
+
+using namespace geosph;
+
+namespace {
+std::string tank(const std::string& reservoir) {
+  return R"(name: tank
+particles: {dx: 0.02}
+gravity: [0, -9.81]
+time: {end: 1.0, cfl: 0.2}
+phases:
+  - {name: water, model: water, eos: {model: tait, sound_speed: 20},
+     blocks: [{min: [0, 0], max: [0.2, 0.3]}]}
+walls:
+  - {name: left, holds: [water], block: {min: [-0.06, 0], max: [0, 0.7], normal: [1, 0]}}
+  - {name: right, holds: [water], block: {min: [0.2, 0], max: [0.26, 0.7], normal: [-1, 0]}}
+  - {name: base, holds: [water], block: {min: [-0.06, -0.06], max: [0.26, 0], normal: [0, 1]}}
+boundaries:
+  - )" + reservoir +
+         R"(
+probes:
+  - {name: level, model: surface_height, layer: water, at: [0.1], band: 0.1}
+)";
+}
+
+std::unique_ptr<Case<2>> build(const std::string& text) {
+  auto cs = build_case<2>(Config::load_string(text, "tank.yaml"), builtin_registries<2>());
+  cs->sim.initialize();
+  return cs;
+}
+
+double total(const Case<2>& cs, const std::string& name) {
+  for (const auto& c : cs.counters)
+    if (c.name == name) return c.value();
+  ADD_FAILURE() << "no counter " << name;
+  return NAN;
+}
+}  // namespace
+
+TEST(Reservoir, HoldsALevelAlongATable) {
+  // Still, then up 0.1 m in 0.4 s, then down 0.06 m in 0.4 s, then still.
+  auto cs = build(
+      tank("{name: tank_level, model: reservoir, layer: water, zone: {min: [0, 0.02], max: [0.2, "
+           "0.7]}, level: [[0, 0.3], [0.1, 0.3], [0.5, 0.4], [0.9, 0.34]]}"));
+  const Reservoir<2>* res = nullptr;
+  for (const auto& c : cs->sim.components)
+    if (c->name() == "tank_level") res = dynamic_cast<const Reservoir<2>*>(c.get());
+  ASSERT_NE(res, nullptr);
+  const auto& probe = *cs->probes.at(0);
+  const double dx = 0.02;
+  double worst = 0.0;
+  while (cs->sim.world.t < 1.0) {
+    cs->sim.step();
+    const double t = cs->sim.world.t;
+    // The target moves 0.25 m/s at most: the level follows within a step or two of it.
+    const double lag = std::abs(res->target(t) - res->target(std::max(0.0, t - 0.01)));
+    worst = std::max(worst, std::abs(probe.sample(cs->sim.world) - res->target(t)) - lag);
+  }
+  EXPECT_LT(worst, 0.5 * dx);
+  const double level = probe.sample(cs->sim.world);
+  EXPECT_NEAR(level, 0.34, 0.1 * dx);
+  // What came in less what went out is the water the tank gained (0.04 m over 0.2 m).
+  const double gained =
+      total(*cs, "tank_level_inflow_volume") - total(*cs, "tank_level_outflow_volume");
+  EXPECT_NEAR(gained, 0.04 * 0.2, 2.0 * dx * dx);
+  EXPECT_GT(total(*cs, "tank_level_outflow_volume"), 0.05 * 0.2);  // it did take water off
+}
+
+TEST(Reservoir, RefusesWhatItCannotHold) {
+  auto fails = [](const std::string& reservoir, const std::string& says) {
+    try {
+      build(tank(reservoir));
+      ADD_FAILURE() << "accepted " << reservoir;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  };
+  fails(
+      "{name: r, model: reservoir, layer: water, zone: {min: [0, 0.02], max: [0.19, 0.7]}, "
+      "level: 0.3}",
+      "whole number of spacings");
+  fails(
+      "{name: r, model: reservoir, layer: water, zone: {min: [0, 0.02], max: [0.2, 0.7]}, "
+      "level: 0.69}",
+      "at least dx below its top");
+  fails(
+      "{name: r, model: reservoir, layer: water, zone: {min: [0, 0.02], max: [0.2, 0.7]}, "
+      "level: [[0, 0.3], [0, 0.4]]}",
+      "times must increase");
+  fails("{name: r, model: reservoir, layer: water, zone: {min: [0, 0.02], max: [0.2, 0.7]}}",
+        "level");
+  fails(
+      "{name: r, model: reservoir, layer: sand, zone: {min: [0, 0.02], max: [0.2, 0.7]}, "
+      "level: 0.3}",
+      "sand");
+}
