@@ -4,6 +4,7 @@
 #include "boundaries/dummy_wall.hpp"
 #include "boundaries/flow_boundary_model.hpp"
 #include "boundaries/load_model.hpp"
+#include "boundaries/outflow.hpp"
 #include "boundaries/reservoir.hpp"
 #include "boundaries/stress_wall.hpp"
 #include "boundaries/surface_traction.hpp"
@@ -207,6 +208,20 @@ void register_flow_boundaries(FlowBoundaryRegistry<D>& r) {
        ParamSpec::vector("zone.max", "m", "D", "the upper corner (its top above the level)"),
        ParamSpec::table("level", "the level held (m), or [[t, level], ...] piecewise linear")},
       "holds a free-surface level by adding water on top of its zone and taking it off");
+  r.add(
+      "outflow",
+      [](const Config& c, FlowBoundaryContext<D>& ctx) -> std::unique_ptr<FlowBoundary<D>> {
+        const Config z = c.child("zone");
+        const Vec<D> lo = z.vec<D>("min"), hi = z.vec<D>("max");
+        for (int d = 0; d < D; ++d)
+          if (!(hi[d] > lo[d])) z.fail("max", "must be above min on every axis");
+        z.done();
+        return std::make_unique<Outflow<D>>(c.string("name"), ctx.layer, lo, hi);
+      },
+      {ParamSpec::word("layer", "the fluid layer it drains"),
+       ParamSpec::vector("zone.min", "m", "D", "the zone's lower corner"),
+       ParamSpec::vector("zone.max", "m", "D", "the upper corner")},
+      "takes out of the run every particle of the layer that is in its zone (a drain)");
 }
 
 template void register_flow_boundaries<2>(FlowBoundaryRegistry<2>&);
