@@ -9,7 +9,6 @@
 #include <string>
 
 #include "core/config.hpp"
-#include "core/fluid_layer.hpp"
 #include "core/registry.hpp"
 #include "core/world.hpp"
 
@@ -25,7 +24,6 @@ template <int D>
 struct FlowBoundaryContext {
   World<D>& world;
   std::size_t layer;  // the fluid layer it acts on
-  const FluidLayer& fluid;
 };
 
 template <int D>

@@ -23,7 +23,7 @@ class Outflow final : public FlowBoundary<D> {
     const auto& L = w.layers[layer_];
     const double* n = L.has_scalar(kPorosity) ? L.scalar(kPorosity).data() : nullptr;
     for (std::size_t i = 0; i < L.owned(); ++i) {
-      if ((L.x[i].array() < lo_.array()).any() || (L.x[i].array() > hi_.array()).any()) continue;
+      if (!inside_box<D>(L.x[i], lo_, hi_)) continue;
       ch.remove(layer_, i);
       taken_ += L.m[i] / L.rho[i] * (n ? n[i] : 1.0);
     }

@@ -159,15 +159,7 @@ namespace {
 // A reservoir's target: a level (m), or a table of [time, level] points with times increasing.
 PiecewiseLinear level_schedule(const Config& c) {
   if (!c.has("level")) c.fail("level", "is required: a level (m) or a table [[t, level], ...]");
-  if (!c.node()["level"].IsSequence())
-    return PiecewiseLinear(std::vector<std::array<double, 2>>{{0.0, c.number("level")}});
-  std::vector<std::array<double, 2>> points;
-  for (const auto& row : c.table("level", 2)) points.push_back({row[0], row[1]});
-  if (points.empty()) c.fail("level", "needs at least one [t, level] point");
-  for (std::size_t k = 1; k < points.size(); ++k)
-    if (!(points[k][0] > points[k - 1][0]))
-      c.fail("level", "times must increase from point to point");
-  return PiecewiseLinear(std::move(points));
+  return piecewise_linear(c, "level", "time");
 }
 }  // namespace
 

@@ -51,13 +51,6 @@ class Reservoir final : public FlowBoundary<D> {
   std::string name() const override { return name_; }
   double target(double t) const { return target_.at(t); }
 
-  // The free surface averaged over the zone's columns.
-  double level(const World<D>& w) const {
-    std::vector<std::size_t> all(w.layers[layer_].owned());
-    std::iota(all.begin(), all.end(), std::size_t{0});
-    return level_among(w, all);
-  }
-
   void exchange(const World<D>& w, ParticleChanges<D>& ch) override {
     const auto& L = w.layers[layer_];
     // The zone's particles (and those within a kernel of it); per column its top particle.
@@ -154,6 +147,7 @@ class Reservoir final : public FlowBoundary<D> {
     }
     return x;
   }
+  // The free surface averaged over the zone's columns, from the particles `among`.
   double level_among(const World<D>& w, const std::vector<std::size_t>& among) const {
     return std::visit(
         [&](const auto& kernel) {

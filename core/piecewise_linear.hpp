@@ -1,8 +1,11 @@
 #pragma once
 
 #include <array>
+#include <string>
 #include <utility>
 #include <vector>
+
+#include "core/config.hpp"
 
 namespace geosph {
 
@@ -26,5 +29,20 @@ class PiecewiseLinear {
  private:
   std::vector<std::array<double, 2>> points_;
 };
+
+// The key `key` of `c` as a constant (a number) or a table [[variable, value], ...] with the
+// variable increasing from point to point; errors name the key.
+inline PiecewiseLinear piecewise_linear(const Config& c, const std::string& key,
+                                        const std::string& variable) {
+  if (!c.node()[key].IsSequence())
+    return PiecewiseLinear(std::vector<std::array<double, 2>>{{0.0, c.number(key)}});
+  std::vector<std::array<double, 2>> points;
+  for (const auto& row : c.table(key, 2)) points.push_back({row[0], row[1]});
+  if (points.empty()) c.fail(key, "needs at least one [" + variable + ", " + key + "] point");
+  for (std::size_t k = 1; k < points.size(); ++k)
+    if (!(points[k][0] > points[k - 1][0]))
+      c.fail(key, variable + "s must increase from point to point");
+  return PiecewiseLinear(std::move(points));
+}
 
 }  // namespace geosph

@@ -58,6 +58,7 @@ TEST(WaterPairs, FreeFormConservesMomentumPairwise) {
 TEST(WaterPairs, PoreFormUsesMixtureVolumesAndTheIntrinsicDensity) {
   TwoParticles t;
   t.prm.alpha = 0.0;
+  t.prm.normalised_pressure_gradient = true;  // the pairs then sum the kernel's first moment too
   const PoreWaterPairs<2, true> pairs{t.context()};
   const auto acc = t.on(0, pairs);
   const auto pr = t.pair(0, 1);

@@ -4,6 +4,7 @@
 #include <array>
 #include <cctype>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -382,23 +383,13 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
                    "' is not a fluid (a soil block's stress comes from initial_stress)");
       // A fluid block may start from a piezometric head instead of its own top: a level (m), or
       // [[height, head], ...] piecewise linear in height (the head falling through a plug).
-      std::vector<std::array<double, 2>> head;
+      std::optional<PiecewiseLinear> head;
       if (b.has("head")) {
         if (!e.phase->fluid())
           b.fail("head", "only a fluid layer's block starts from a head; layer '" + name +
                              "' is not a fluid (a soil block's stress comes from initial_stress)");
-        if (!b.node()["head"].IsSequence()) {
-          head.push_back({lo[D - 1], b.number("head")});
-        } else {
-          for (const auto& row : b.table("head", 2)) head.push_back({row[0], row[1]});
-          if (head.empty()) b.fail("head", "needs at least one [height, head] point");
-          for (std::size_t k = 1; k < head.size(); ++k)
-            if (!(head[k][0] > head[k - 1][0]))
-              b.fail("head", "heights must increase from point to point");
-        }
+        head = piecewise_linear(b, "head", "height");
       }
-      const PiecewiseLinear head_at(head.empty() ? std::vector<std::array<double, 2>>{{0.0, 0.0}}
-                                                 : head);
       // An optional ground profile [[x, height], ...]: only particles below it are kept (a slope).
       std::vector<std::vector<double>> surface;
       if (b.has("surface")) {
@@ -421,7 +412,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
           top = std::min(top, surface[k - 1][1] + s * (surface[k][1] - surface[k - 1][1]));
           if (x[D - 1] > top) continue;
         }
-        if (!head.empty()) top = head_at.at(x[D - 1]);
+        if (head) top = head->at(x[D - 1]);
         e.placed.push_back({x, v, top, pressure});
       }
     }
@@ -547,7 +538,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     if (!reg.boundaries.contains(model)) bc.fail("model", reg.boundaries.unknown_message(model));
     PhaseEntry& e = phases[phase_named(bc, "layer", bc.string("layer"), names)];
     if (!e.phase->fluid()) bc.fail("layer", "layer '" + e.name + "' is not a fluid");
-    FlowBoundaryContext<D> ctx{world, e.phase->layer(), *e.phase->fluid()};
+    FlowBoundaryContext<D> ctx{world, e.phase->layer()};
     auto made = reg.boundaries.create(model, bc, ctx);
     const FlowBoundary<D>* fb = made.get();
     for (const auto& [key, value] : fb->totals())

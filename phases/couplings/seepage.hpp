@@ -267,8 +267,9 @@ class SeepageCoupling final : public Component<D> {
   }
 
   // Soil i from water j: pore pressure (Shepard), buoyancy -(1/rho_s) sum V_j (p_j - p_i) grad W,
-  // drag gamma_w (1 / k_i) sum n_j^2 V_j W (+ gamma_w b_i |v_w - v_i| sum n_j^3 V_j W) toward the
-  // same-weighted water velocity v_w, n_j the water particle's porosity. (k is a hydraulic
+  // drag gamma_w (1 / k_i) sum n^2 V_j W (+ gamma_w b_i |v_w - v_i| sum n^3 V_j W) toward the
+  // same-weighted water velocity v_w, n the pair's porosity: the soil particle's own (then a
+  // factor outside the sum), or the water particle's (drag_porosity: water). (k is a hydraulic
   // conductivity: gamma_w takes standard gravity whatever the case's body force, so a test
   // without gravity still drains.)
   template <bool Inertial>
@@ -339,8 +340,9 @@ class SeepageCoupling final : public Component<D> {
   };
 
   // Water i from soil j: the porosity n_i = 1 - sum V_j (1 - n_j) W, and the drag
-  // n_i^2 gamma_w sum (1 / k_j + b_j n_i |v_i - v_j|) V_j W toward the same-weighted soil
-  // velocity (the water particle's porosity on both sides of a pair). Walls that hold both layers
+  // gamma_w sum n^2 (1 / k_j + b_j n |v_i - v_j|) V_j W toward the same-weighted soil velocity,
+  // n the pair's porosity on both sides of it: the soil particle's n_j, or the water's n_i
+  // (drag_porosity: water; then a factor outside the sum). Walls that hold both layers
   // count as soil of the porosity around them: without it the porosity rises at a base, the drag
   // there is a kernel's deficit weaker and the water short-cuts along the wall.
   struct WaterSide {

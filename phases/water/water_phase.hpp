@@ -300,7 +300,7 @@ struct PoreWaterPairs {
     const double rho_wi = rho_i / n_i, rho_wj = rho_j / n_j;
     const Vec<D> vij = self.v[i] - o.v[j];
     acc.pressure -= vol_j * (o.p[j] + self.p[i]) / rho_wi * pr.grad_w;
-    acc.moment -= vol_j * pr.xij.dot(pr.grad_w);
+    if (prm.normalised_pressure_gradient) acc.moment -= vol_j * pr.xij.dot(pr.grad_w);
     const double vx = vij.dot(pr.xij);
     if (vx < 0.0 && (Fluid || prm.wall_no_slip))
       acc.a -= vol_j * monaghan_rho_pi(vx, pr.r, c.h, c.c0, prm.alpha, prm.beta) * pr.grad_w;

@@ -14,12 +14,6 @@
 
 namespace geosph {
 
-// Whether a point lies in the closed box [lo, hi].
-template <int D>
-bool inside_box(const Vec<D>& x, const Vec<D>& lo, const Vec<D>& hi) {
-  return !((x.array() < lo.array()).any() || (x.array() > hi.array()).any());
-}
-
 // The free-surface height (core/free_surface.hpp) on a vertical line, averaged over lines at
 // most dx/2 apart across a band when one is given.
 template <int D>
