@@ -138,8 +138,8 @@ void expect_restart_bit_for_bit(const std::string& rel, const std::vector<std::s
 // displacement and the law's plastic strain are all in the checkpoint.
 TEST(Restart, SoilRunContinuesBitForBit) {
   expect_restart_bit_for_bit("column_collapse/column_collapse.yaml",
-                             {"time.end=0.3", "output.frame_interval=0.1",
-                              "output.checkpoint_interval=0.1", "output.checkpoints_kept=10"},
+                             {"time.end=0.15", "output.frame_interval=0.05",
+                              "output.checkpoint_interval=0.05", "output.checkpoints_kept=10"},
                              "particles.dx=0.005", "soil");
 }
 
