@@ -129,6 +129,29 @@ TEST(SheetPile, TwoLayerWallLevelsAgreeAtTheMassConservationLevel) {
   EXPECT_GT(r.at("level_right"), 0.5);
 }
 
+// Still water in a leg five particles wide, its rows a quarter spacing off the side walls' rows
+// (cases/narrow_leg): the pressure 0.1 m above the base within the hydrostatic tank's 2 % of
+// rho g times its depth, averaged over the acoustic swing (0.3-0.8 s), with the side walls
+// refined along their faces; at the fluid's own spacing the walls' lattice error, times 2 p,
+// holds it 6 % high (so the check can fail), and that is why the refinement is there.
+TEST(NarrowLeg, HydrostaticWhereverTheRowsSitAgainstTheWalls) {
+  auto ratio = [](const CaseOutcome& r) {
+    const auto& s = r.report.series;
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t k = 0; k < s.t.size(); ++k)
+      if (s.t[k] >= 0.3) {
+        sum += s.of("p_bottom")[k] / (1000.0 * 9.81 * (s.of("level")[k] - 0.105));
+        ++n;
+      }
+    return sum / n;
+  };
+  EXPECT_NEAR(ratio(run("narrow_leg/narrow_leg.yaml", {})), 1.0, 0.02);
+  const auto coarse = run("narrow_leg/narrow_leg.yaml",
+                          {"walls.0.refinement=1", "walls.1.refinement=1", "walls.2.refinement=1"});
+  EXPECT_GT(std::fabs(ratio(coarse) - 1.0), 0.03);
+}
+
 // Monaghan (1994) repulsive walls alone hold still water: no particle escapes, no volume lost.
 // (Their pressure field is poor next to the wall: no particles fill the kernel there.)
 TEST(RepulsiveWall, HoldsStillWater) {

@@ -54,10 +54,12 @@ template <int D>
 struct Geometry {
   std::vector<WallPoint<D>> points;
   std::vector<std::pair<Vec<2>, Vec<2>>> segments;  // thin walls' centre lines (2D)
+  double volume_fraction = 1.0;                     // a particle's volume over dx^D
 };
 
 template <int D>
-Geometry<D> wall_geometry(const Config& wc, double dx, int layers, double max_particles) {
+Geometry<D> wall_geometry(const Config& wc, double dx, int layers, int refinement,
+                          double max_particles) {
   Geometry<D> g;
   const bool box = wc.has("box"), seg = wc.has("segment"), poly = wc.has("polyline"),
              block = wc.has("block");
@@ -81,9 +83,28 @@ Geometry<D> wall_geometry(const Config& wc, double dx, int layers, double max_pa
     Vec<D> normal = b.vec<D>("normal", Vec<D>::Zero());
     if (normal.norm() > 0.0) normal.normalize();
     b.done();
-    for (const auto& x : lattice_box<D>(lo, hi, dx)) g.points.push_back({x, normal});
+    // Refined along the face (the axes the normal has no part on), one spacing across it.
+    Vec<D> spacing = Vec<D>::Constant(dx);
+    if (refinement > 1) {
+      int across = 0;
+      for (int d = 0; d < D; ++d) across += std::fabs(normal[d]) > 0.0 ? 1 : 0;
+      if (across != 1)
+        wc.fail("refinement",
+                "a refined block needs a normal along one axis (the block is refined along its "
+                "face)");
+      for (int d = 0; d < D; ++d)
+        if (normal[d] == 0.0) {
+          spacing[d] = dx / refinement;
+          g.volume_fraction /= refinement;
+        }
+      if (count / g.volume_fraction > max_particles)
+        wc.fail("refinement", "the wall would have more than " +
+                                  std::to_string(static_cast<long>(max_particles)) + " particles");
+    }
+    for (const auto& x : lattice_box<D>(lo, hi, spacing)) g.points.push_back({x, normal});
     return g;
   }
+  if (refinement > 1) wc.fail("refinement", "only block walls are refined");
   if (box) {
     const Config b = wc.child("box");
     const Vec<D> lo = b.vec<D>("min"), hi = b.vec<D>("max");
@@ -438,7 +459,8 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     const std::string model = wc.string("model", "dummy");
     if (!reg.walls.contains(model)) wc.fail("model", reg.walls.unknown_message(model));
     const int layers = wc.integer("layers", 3, Range::closed(1, 20));
-    const Geometry<D> geo = wall_geometry<D>(wc, dx, layers, max_particles);
+    const int refinement = wc.integer("refinement", 1, Range::closed(1, 4));
+    const Geometry<D> geo = wall_geometry<D>(wc, dx, layers, refinement, max_particles);
     const std::vector<std::size_t> held = held_layers(wc, names);
     std::map<std::string, std::size_t> made;
     Thin thin{name, {}, geo.segments};
@@ -453,7 +475,8 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       L.add_vector("normal");
       const double rho_wall = owner.phase->wall_density();
       for (const auto& p : geo.points) {
-        L.push_back(p.x, Vec<D>::Zero(), rho_wall * std::pow(dx, D), rho_wall);
+        L.push_back(p.x, Vec<D>::Zero(), rho_wall * geo.volume_fraction * std::pow(dx, D),
+                    rho_wall);
         L.vector("normal").back() = p.normal;
         owner.wall_points.push_back(p.x);
       }

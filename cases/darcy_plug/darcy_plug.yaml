@@ -51,10 +51,16 @@ couplings:
     between: [soil, water]
     law: {model: darcy, hydraulic_conductivity: 0.001}
 walls:
-  - {name: left, holds: [water, soil], slip: free_slip, block: {min: [-0.04, 0.0], max: [0.0, 1.2], normal: [1, 0]}}
-  - {name: partition, holds: [water, soil], slip: no_slip, block: {min: [0.1, 0.1], max: [0.2, 1.2]}}
-  - {name: right, holds: [water], block: {min: [0.3, 0.0], max: [0.34, 1.2], normal: [-1, 0]}}
-  - {name: base, holds: [water], block: {min: [-0.04, -0.04], max: [0.34, 0.0], normal: [0, 1]}}
+  # Refined along their faces (rows dx / 2 apart there): the water slides along the walls, and a
+  # row at the fluid's own spacing would put a lattice error of 2 p_i sum V grad W into the legs'
+  # pressure that changes as the water moves (docs/VALIDATION.md, Darcy plug).
+  - {name: left, holds: [water, soil], slip: free_slip, refinement: 2, block: {min: [-0.04, 0.0], max: [0.0, 1.2], normal: [1, 0]}}
+  # The partition faces three ways: the legs beside it and the water under it.
+  - {name: partition_under, holds: [water, soil], slip: no_slip, refinement: 2, block: {min: [0.1, 0.1], max: [0.2, 0.14], normal: [0, -1]}}
+  - {name: partition_left, holds: [water, soil], slip: no_slip, refinement: 2, block: {min: [0.1, 0.14], max: [0.14, 1.2], normal: [-1, 0]}}
+  - {name: partition_right, holds: [water], refinement: 2, block: {min: [0.14, 0.14], max: [0.2, 1.2], normal: [1, 0]}}
+  - {name: right, holds: [water], refinement: 2, block: {min: [0.3, 0.0], max: [0.34, 1.2], normal: [-1, 0]}}
+  - {name: base, holds: [water], refinement: 2, block: {min: [-0.04, -0.04], max: [0.34, 0.0], normal: [0, 1]}}
   - {name: screen, holds: [soil], slip: no_slip, block: {min: [0.0, 0.26], max: [0.1, 0.3], normal: [0, 1]}}
 boundaries:
   - {name: upstream, model: reservoir, layer: water, zone: {min: [0, 0.55], max: [0.1, 1.2]}, level: 0.9}
