@@ -68,7 +68,8 @@ target_link_libraries(geosph_boundaries PUBLIC geosph_core)
 
 # Case loading and running, shared by the CLI, the benchmark and the tests.
 add_library(geosph_case apps/case/case_builder.cpp apps/case/plugins.cpp apps/case/register_builtins.cpp
-  apps/case/run_case.cpp apps/case/run_built.cpp apps/case/strength_reduction.cpp)
+  apps/case/run_case.cpp apps/case/run_built.cpp apps/case/strength_reduction.cpp
+  apps/compare/compare.cpp)
 target_link_libraries(geosph_case PUBLIC geosph_constitutive geosph_phases geosph_boundaries geosph_core ${CMAKE_DL_LIBS})
 
 add_executable(geosph apps/geosph/main.cpp)

@@ -1,4 +1,4 @@
-// geosph command line: run, check, models.
+// geosph command line: run, check, compare, models, plot.
 #include <hdf5.h>
 #include <unistd.h>
 
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apps/case/run_case.hpp"
+#include "apps/compare/compare.hpp"
 #include "core/config.hpp"
 #include "core/run/runner.hpp"
 #include "core/simulation.hpp"
@@ -25,9 +26,93 @@ int usage(int code) {
       "  geosph run CASE.yaml [--out DIR] [--threads N] [--quiet] [--set KEY=VALUE ...]\n"
       "                       [--overwrite | --restart CHECKPOINT.h5 [--force]]\n"
       "  geosph check CASE.yaml [--stages] [--load-plugins] [--set KEY=VALUE ...]\n"
+      "  geosph compare CASE.yaml --set KEY=V1,V2,... [--set KEY2=...] [--out DIR] [--jobs N]\n"
+      "                       [--threads N] [--results A,B] [--probes P,Q] [--overwrite] "
+      "[--quiet]\n"
       "  geosph models [--plugin LIBRARY.so ...]\n"
       "  geosph plot DIR [--field pressure|density|speed|NAME] [--frames last|all|K,...]\n");
   return code;
+}
+
+// A whole number from 1 to 4096, or 0 ("1.5" or "4x" is refused, not read as 1 or 4).
+int count_argument(const std::string& v) {
+  const bool digits =
+      !v.empty() && v.size() <= 4 &&
+      std::all_of(v.begin(), v.end(), [](unsigned char c) { return std::isdigit(c); });
+  const int n = digits ? std::stoi(v) : 0;
+  return n >= 1 && n <= 4096 ? n : 0;
+}
+
+int compare_command(int argc, char** argv) {
+  geosph::CompareRequest rq;
+  rq.geosph = "/proc/self/exe";
+  for (int k = 2; k < argc; ++k) {
+    const std::string a = argv[k];
+    auto value = [&](const char* flag) -> std::string {
+      if (k + 1 >= argc) {
+        std::fprintf(stderr, "geosph: %s needs a value\n", flag);
+        std::exit(2);
+      }
+      return argv[++k];
+    };
+    if (a == "--set") {
+      rq.sets.push_back(value("--set"));
+    } else if (a == "--out") {
+      rq.out_dir = value("--out");
+    } else if (a == "--jobs" || a == "--threads") {
+      const std::string v = value(a.c_str());
+      const int n = count_argument(v);
+      if (n == 0) {
+        std::fprintf(stderr, "geosph: %s expects a whole number from 1 to 4096, got '%s'\n",
+                     a.c_str(), v.c_str());
+        return 2;
+      }
+      (a == "--jobs" ? rq.jobs : rq.threads) = n;
+    } else if (a == "--results" || a == "--probes") {
+      for (const auto& name : geosph::split_values(value(a.c_str())))
+        (a == "--results" ? rq.results : rq.probes).push_back(name);
+    } else if (a == "--overwrite") {
+      rq.overwrite = true;
+    } else if (a == "--quiet") {
+      rq.quiet = true;
+    } else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "geosph: unknown option '%s'\n", a.c_str());
+      return usage(2);
+    } else if (rq.file.empty()) {
+      rq.file = a;
+    } else {
+      std::fprintf(stderr, "geosph: more than one case file given ('%s')\n", a.c_str());
+      return 2;
+    }
+  }
+  if (rq.file.empty()) {
+    std::fprintf(stderr, "geosph: no case file given\n");
+    return usage(2);
+  }
+  try {
+    const auto out = geosph::compare_case(rq);
+    if (!rq.probes.empty()) {
+      // The overlay plots need Debian's python3 with matplotlib; without it the CSV stays.
+      const std::string plot =
+          std::string("/usr/bin/python3 " GEOSPH_SCRIPT_DIR "/geosph_compare_plot.py '") +
+          out.out_dir + "'";
+      if (std::system(plot.c_str()) != 0)
+        std::fprintf(stderr,
+                     "geosph: warning: no overlay plots (python3 with matplotlib); "
+                     "the probes are in compare_probes.csv\n");
+    }
+    std::printf("wrote %s/compare.csv and compare.md\n\n%s", out.out_dir.c_str(),
+                out.markdown.c_str());
+    for (const auto& v : out.variants)
+      if (v.exit_code != 0) return 1;
+    return 0;
+  } catch (const geosph::ConfigError& e) {
+    std::fprintf(stderr, "geosph: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "geosph: error: %s\n", e.what());
+    return 1;
+  }
 }
 
 }  // namespace
@@ -67,6 +152,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "geosph: cannot start %s for plotting\n", python);
     return 1;
   }
+  if (cmd == "compare") return compare_command(argc, argv);
   if (cmd != "run" && cmd != "check") {
     std::fprintf(stderr, "geosph: unknown command '%s'\n", cmd.c_str());
     return usage(2);
@@ -86,12 +172,8 @@ int main(int argc, char** argv) {
       rq.out_dir = value("--out");
     } else if (a == "--threads") {
       const std::string v = value("--threads");
-      // A whole number from 1 to 4096: "1.5" or "4x" is refused, not read as 1 or 4.
-      const bool digits =
-          !v.empty() && v.size() <= 4 &&
-          std::all_of(v.begin(), v.end(), [](unsigned char c) { return std::isdigit(c); });
-      rq.threads = digits ? std::stoi(v) : 0;
-      if (rq.threads < 1 || rq.threads > 4096) {
+      rq.threads = count_argument(v);
+      if (rq.threads == 0) {
         std::fprintf(stderr, "geosph: --threads expects a whole number from 1 to 4096, got '%s'\n",
                      v.c_str());
         return 2;
