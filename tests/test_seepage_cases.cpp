@@ -188,6 +188,40 @@ TEST(DarcyPlug, DISABLED_WholePlugLosesItsHeadEvenlyAndPassesKTimesI) {
   }
 }
 
+// Upward flow through a sand bed (cases/critical_gradient; REFERENCES 4): the bed lifts (its
+// surface 2 mm above where it stood) at i within 10 % of i_c = (Gs - 1)(1 - n) = 1.0725, i the
+// mean over the 0.2 s before of the head lost between 0.1 m below and above the bed over its
+// 0.2 m. Coarse and quick: dx = 0.02, the ramp from i = 0.8 to 1.3 in 1.4 s, and a bed of
+// E = 1.5 MPa (2.6 times fewer steps than 15 MPa; the onset does not depend on it: 0.987 i_c
+// against 0.988). With the wall rows at the fluid's spacing the bed did not lift by i = 1.4 (the
+// legs lost the head), which is what the issue saw.
+TEST(CriticalGradient, BedLiftsAtTheCriticalGradient) {
+  const auto r = run("critical_gradient/critical_gradient.yaml",
+                     {"particles.dx=0.02", "phases.1.law.young_modulus=1.5e6", "time.end=1.4",
+                      "boundaries.1.level=[[0, 1.06], [1.4, 1.16]]", "phases.0.blocks.0.head=1.06",
+                      "phases.0.blocks.1.head=1.06", "phases.0.blocks.2.max=[0.3, 1.06]",
+                      "phases.0.blocks.3.head=[[0.3, 1.06], [0.5, 0.9]]"},
+                     "critical");
+  const auto& s = r.report.series;
+  const double gamma_w = 1000.0 * 9.81, i_c = 1.65 * 0.65;
+  std::vector<double> gradient;
+  for (std::size_t k = 0; k < s.t.size(); ++k)
+    gradient.push_back(
+        ((s.of("p_below")[k] / gamma_w + 0.2) - (s.of("p_above")[k] / gamma_w + 0.6)) / 0.2);
+  const double top0 = s.of("bed_top")[0];
+  std::size_t lift = 0;
+  while (lift < s.t.size() && !(s.of("bed_top")[lift] > top0 + 0.002)) ++lift;
+  ASSERT_LT(lift, s.t.size()) << "the bed did not lift";
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k <= lift; ++k)
+    if (s.t[k] >= s.t[lift] - 0.2) {
+      sum += gradient[k];
+      ++n;
+    }
+  EXPECT_NEAR(sum / n / i_c, 1.0, 0.10) << "lift at t = " << s.t[lift];
+}
+
 // The same state in 3D (a 0.3 m x 0.3 m tank, H_soil / dx = 8): p_w within the hydrostatic
 // 2 %, sigma'_v within the dry column's 10 %, the mudline still, over 0.4 s (the pore-pressure
 // error peaks at 0.02 s; sigma'_v is at 0.0851 by 0.4 s and 0.0862 at 1 s).
