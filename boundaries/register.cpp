@@ -64,6 +64,8 @@ void register_walls(WallRegistry<D>& r) {
         }
       },
       {{"layers", "-", 3, 1, 20, "rows of wall particles"},
+       {"refinement", "-", 1, 1, 4,
+        "wall particles per spacing along a block's face (rows stay dx apart across it)"},
        ParamSpec::words("holds",
                         "the layers it holds; several: one wall layer each on the same points",
                         "the first phase"),
