@@ -43,18 +43,35 @@ int count_argument(const std::string& v) {
   return n >= 1 && n <= 4096 ? n : 0;
 }
 
+// The value after a flag, or exit 2 naming the flag.
+std::string option_value(int& k, int argc, char** argv, const char* flag) {
+  if (k + 1 >= argc) {
+    std::fprintf(stderr, "geosph: %s needs a value\n", flag);
+    std::exit(2);
+  }
+  return argv[++k];
+}
+
+// An argument that is not an option of the command: the case file, once. 0, or the exit code.
+int case_file_argument(const std::string& a, std::string& file) {
+  if (!a.empty() && a[0] == '-') {
+    std::fprintf(stderr, "geosph: unknown option '%s'\n", a.c_str());
+    return usage(2);
+  }
+  if (!file.empty()) {
+    std::fprintf(stderr, "geosph: more than one case file given ('%s')\n", a.c_str());
+    return 2;
+  }
+  file = a;
+  return 0;
+}
+
 int compare_command(int argc, char** argv) {
   geosph::CompareRequest rq;
   rq.geosph = "/proc/self/exe";
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
-    auto value = [&](const char* flag) -> std::string {
-      if (k + 1 >= argc) {
-        std::fprintf(stderr, "geosph: %s needs a value\n", flag);
-        std::exit(2);
-      }
-      return argv[++k];
-    };
+    auto value = [&](const char* flag) { return option_value(k, argc, argv, flag); };
     if (a == "--set") {
       rq.sets.push_back(value("--set"));
     } else if (a == "--out") {
@@ -75,14 +92,8 @@ int compare_command(int argc, char** argv) {
       rq.overwrite = true;
     } else if (a == "--quiet") {
       rq.quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "geosph: unknown option '%s'\n", a.c_str());
-      return usage(2);
-    } else if (rq.file.empty()) {
-      rq.file = a;
-    } else {
-      std::fprintf(stderr, "geosph: more than one case file given ('%s')\n", a.c_str());
-      return 2;
+    } else if (const int code = case_file_argument(a, rq.file)) {
+      return code;
     }
   }
   if (rq.file.empty()) {
@@ -161,13 +172,7 @@ int main(int argc, char** argv) {
   bool stages = false, load_plugins = false;
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
-    auto value = [&](const char* flag) -> std::string {
-      if (k + 1 >= argc) {
-        std::fprintf(stderr, "geosph: %s needs a value\n", flag);
-        std::exit(2);
-      }
-      return argv[++k];
-    };
+    auto value = [&](const char* flag) { return option_value(k, argc, argv, flag); };
     if (a == "--out") {
       rq.out_dir = value("--out");
     } else if (a == "--threads") {
@@ -200,14 +205,8 @@ int main(int argc, char** argv) {
       rq.overrides.push_back(value("--set"));
     } else if (a.rfind("--set=", 0) == 0) {
       rq.overrides.push_back(a.substr(6));
-    } else if (!a.empty() && a[0] == '-') {
-      std::fprintf(stderr, "geosph: unknown option '%s'\n", a.c_str());
-      return usage(2);
-    } else if (rq.file.empty()) {
-      rq.file = a;
-    } else {
-      std::fprintf(stderr, "geosph: more than one case file given ('%s')\n", a.c_str());
-      return 2;
+    } else if (const int code = case_file_argument(a, rq.file)) {
+      return code;
     }
   }
   if (rq.file.empty()) {
