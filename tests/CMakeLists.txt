@@ -47,19 +47,19 @@ target_link_libraries(geosph_test_von_mises PRIVATE Eigen3::Eigen yaml-cpp geosp
 if(GEOSPH_OPENMP)
   target_link_libraries(geosph_test_von_mises PRIVATE OpenMP::OpenMP_CXX)
 endif()
-add_library(geosph_test_kozeny_carman MODULE plugins/kozeny_carman.cpp)
-target_include_directories(geosph_test_kozeny_carman PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(geosph_test_kozeny_carman PRIVATE Eigen3::Eigen yaml-cpp geosph_warnings)
+add_library(geosph_test_porosity_power_law MODULE plugins/porosity_power_law.cpp)
+target_include_directories(geosph_test_porosity_power_law PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(geosph_test_porosity_power_law PRIVATE Eigen3::Eigen yaml-cpp geosph_warnings)
 if(GEOSPH_OPENMP)
-  target_link_libraries(geosph_test_kozeny_carman PRIVATE OpenMP::OpenMP_CXX)
+  target_link_libraries(geosph_test_porosity_power_law PRIVATE OpenMP::OpenMP_CXX)
 endif()
 add_library(geosph_test_not_a_plugin MODULE plugins/not_a_plugin.cpp)
 geosph_test(test_plugins unit)
 set_target_properties(test_plugins PROPERTIES ENABLE_EXPORTS ON)
 target_compile_definitions(test_plugins PRIVATE GEOSPH_BINARY="$<TARGET_FILE:geosph>"
   VON_MISES_PLUGIN="$<TARGET_FILE:geosph_test_von_mises>"
-  KOZENY_CARMAN_PLUGIN="$<TARGET_FILE:geosph_test_kozeny_carman>" NOT_A_PLUGIN="$<TARGET_FILE:geosph_test_not_a_plugin>")
-add_dependencies(test_plugins geosph geosph_test_von_mises geosph_test_kozeny_carman
+  POROSITY_POWER_LAW_PLUGIN="$<TARGET_FILE:geosph_test_porosity_power_law>" NOT_A_PLUGIN="$<TARGET_FILE:geosph_test_not_a_plugin>")
+add_dependencies(test_plugins geosph geosph_test_von_mises geosph_test_porosity_power_law
   geosph_test_not_a_plugin)
 geosph_test(test_strength_reduction unit)
 geosph_test(test_probes unit)

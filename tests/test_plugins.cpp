@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -184,7 +185,7 @@ TEST(Plugins, ModelsCommandListsPluginLaws) {
 // A seepage law from a plugin governs the coupling: the conductivity at every soil particle
 // follows the plugin's law of the porosity.
 TEST(Plugins, SeepageLawFromAPluginSetsTheConductivity) {
-  const std::string text = std::string("name: lattice\nplugins: [") + KOZENY_CARMAN_PLUGIN +
+  const std::string text = std::string("name: lattice\nplugins: [") + POROSITY_POWER_LAW_PLUGIN +
                            "]\n"
                            "particles: {dx: 0.1}\n"
                            "time: {end: 0.1}\n"
@@ -196,14 +197,14 @@ TEST(Plugins, SeepageLawFromAPluginSetsTheConductivity) {
                            "     blocks: [{min: [0, 0], max: [1, 1]}]}\n"
                            "couplings:\n"
                            "  - {model: seepage, between: [soil, water], law: {model: "
-                           "kozeny_carman, reference_conductivity: 1.0e-3, reference_porosity: "
-                           "0.3}}\n";
+                           "porosity_power_law, reference_conductivity: 1.0e-3, "
+                           "reference_porosity: 0.3, exponent: 4}}\n";
   const Config root = Config::load_string(text, "lattice.yaml");
   auto cs = build_case<2>(root, case_registries<2>(root, builtin_registries<2>()));
   cs->sim.initialize();
   const auto& S = cs->sim.world.layers[cs->sim.world.layer_index("soil")];
-  auto carman = [](double n) { return n * n * n / ((1 - n) * (1 - n)); };
-  const double expected = 1e-3 * carman(0.4) / carman(0.3);
+  const double expected = 1e-3 * std::pow(0.4 / 0.3, 4);
   for (double k : S.scalar("hydraulic_conductivity")) EXPECT_NEAR(k, expected, 1e-9 * expected);
-  EXPECT_NE(describe_models({KOZENY_CARMAN_PLUGIN}).find("kozeny_carman"), std::string::npos);
+  EXPECT_NE(describe_models({POROSITY_POWER_LAW_PLUGIN}).find("porosity_power_law"),
+            std::string::npos);
 }

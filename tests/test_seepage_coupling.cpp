@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "apps/case/case_builder.hpp"
+#include "phases/couplings/kozeny_carman_law.hpp"
 #include "phases/couplings/seepage.hpp"
 #include "phases/couplings/seepage_laws.hpp"
 
@@ -147,4 +148,32 @@ TEST(SeepageLaws, ErgunConductivityFollowsKozenyCarmanAndDarcyIsForchheimerWitho
   for (std::size_t i = 0; i < d.layer(d.water).size(); ++i)
     EXPECT_EQ(d.seepage->drag_force(d.cs->sim.world, d.water, i),
               f.seepage->drag_force(f.cs->sim.world, f.water, i));
+}
+
+// Kozeny-Carman from the grain size: the REFERENCES 4 sand (d = 0.79 mm, n = 0.35) has k about
+// 3.4e-3 m/s; scaled from a reference, k follows n^3 / (1 - n)^2; a case gives one form only.
+TEST(SeepageLaws, KozenyCarmanFromTheGrainSizeOrScaledFromAReference) {
+  const std::vector<double> n{0.35, 0.45};
+  std::vector<double> k(2), b(2, 0.0);
+  KozenyCarmanLaw(0.79e-3, 1e-3, NAN, NAN).resistance({n, 1000.0}, {k, b});
+  EXPECT_NEAR(k[0], 3.45e-3, 0.05e-3);
+  auto carman = [](double x) { return x * x * x / ((1 - x) * (1 - x)); };
+  EXPECT_NEAR(k[1] / k[0], carman(0.45) / carman(0.35), 1e-12);
+  KozenyCarmanLaw(NAN, 1e-3, 2e-3, 0.35).resistance({n, 1000.0}, {k, b});
+  EXPECT_NEAR(k[0], 2e-3, 1e-15);
+  EXPECT_NEAR(k[1], 2e-3 * carman(0.45) / carman(0.35), 1e-15);
+  const auto built = build("{model: kozeny_carman, grain_diameter: 0.79e-3}");
+  const auto& S = built.layer(built.soil);
+  for (double kk : S.scalar("hydraulic_conductivity"))  // porosity 0.4 in build()
+    EXPECT_NEAR(kk, 1000.0 * 9.81 * 0.79e-3 * 0.79e-3 * carman(0.4) / (180.0 * 1e-3), 1e-12);
+  for (const char* bad : {"{model: kozeny_carman}",
+                          "{model: kozeny_carman, grain_diameter: 1e-3, reference_porosity: 0.3}",
+                          "{model: kozeny_carman, reference_conductivity: 1e-3}"}) {
+    try {
+      build(bad);
+      ADD_FAILURE() << bad;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("couplings.0.law"), std::string::npos) << e.what();
+    }
+  }
 }

@@ -1,4 +1,5 @@
 #include "phases/couplings/coupling_model.hpp"
+#include "phases/couplings/kozeny_carman_law.hpp"
 #include "phases/couplings/seepage_config.hpp"
 #include "phases/couplings/seepage_laws.hpp"
 
@@ -48,6 +49,29 @@ void register_seepage_laws(SeepageLawRegistry& r) {
       },
       ErgunLaw::parameters(),
       "Ergun (1952): k and b from the porosity and grain diameter (150, 1.75)");
+  r.add(
+      "kozeny_carman",
+      [](const Config& c) -> std::unique_ptr<SeepageLaw> {
+        auto p = c.params(KozenyCarmanLaw::parameters());
+        const bool grain = !std::isnan(p["grain_diameter"]);
+        const bool scaled =
+            !std::isnan(p["reference_conductivity"]) || !std::isnan(p["reference_porosity"]);
+        if (grain == scaled)
+          c.fail_here(
+              "give grain_diameter, or reference_conductivity and reference_porosity (not both)");
+        if (scaled &&
+            (std::isnan(p["reference_conductivity"]) || std::isnan(p["reference_porosity"]) ||
+             !(p["reference_porosity"] > 0.0) || !(p["reference_porosity"] < 1.0)))
+          c.fail_here(
+              "the scaled form needs reference_conductivity and a reference_porosity in "
+              "(0, 1)");
+        return std::make_unique<KozenyCarmanLaw>(p["grain_diameter"], p["viscosity"],
+                                                 p["reference_conductivity"],
+                                                 p["reference_porosity"]);
+      },
+      KozenyCarmanLaw::parameters(),
+      "Kozeny-Carman: k of the current porosity, from the grain diameter (180) or scaled from "
+      "k at a reference porosity");
 }
 
 }  // namespace geosph
