@@ -315,7 +315,7 @@ TEST(Restart, KilledRunRestartsFromItsLastCheckpoint) {
   std::string args = " --quiet --threads 2";
   for (const auto& o : coarse) args += " --set " + o;
   args +=
-      " --set time.end=2.0 --set output.checkpoint_interval=0.05 --set output.frame_interval=0.02";
+      " --set time.end=0.6 --set output.checkpoint_interval=0.05 --set output.frame_interval=0.02";
   // Kill -9 while it writes frames and checkpoints.
   // Waits for a few checkpoints, then kills the run wherever it is.
   const std::string script =

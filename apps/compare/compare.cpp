@@ -109,6 +109,10 @@ pid_t start_run(const CompareRequest& rq, const std::string& out_dir, const Comp
     args.push_back(o);
   }
   const std::string log = out_dir + "/" + v.folder + ".log";
+  // Everything the child needs is made before the fork: it only opens, duplicates and execs.
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
   const pid_t pid = fork();
   if (pid < 0) throw std::runtime_error("compare: cannot start a run (fork failed)");
   if (pid == 0) {
@@ -118,10 +122,7 @@ pid_t start_run(const CompareRequest& rq, const std::string& out_dir, const Comp
       dup2(fd, 2);
       close(fd);
     }
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(rq.geosph.c_str(), argv.data());
+    execv(argv[0], argv.data());
     _exit(127);
   }
   return pid;
