@@ -20,6 +20,7 @@ geosph_test(test_json unit)
 target_compile_definitions(test_outputs PRIVATE GEOSPH_BINARY="$<TARGET_FILE:geosph>"
   GEOSPH_BENCH_BINARY="$<TARGET_FILE:geosph-bench>")
 add_dependencies(test_outputs geosph geosph-bench)
+target_link_libraries(test_outputs PRIVATE ${VTK_LIBRARIES})  # reads a frame back
 geosph_test(test_walls unit)
 geosph_test(test_soil_walls unit)
 geosph_test(test_surface_traction unit)
@@ -28,6 +29,14 @@ geosph_test(test_outflow unit)
 geosph_test(test_restart unit)
 target_compile_definitions(test_restart PRIVATE GEOSPH_BINARY="$<TARGET_FILE:geosph>")
 add_dependencies(test_restart geosph)
+# Faults injected into a run's writes by a preloaded library (tests/fault/fault_injection.c).
+add_library(geosph_fault_injection MODULE fault/fault_injection.c)
+target_link_libraries(geosph_fault_injection PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(geosph_fault_injection PRIVATE -Wall -Wextra -Werror)
+geosph_test(test_fault_injection unit)
+target_compile_definitions(test_fault_injection PRIVATE GEOSPH_BINARY="$<TARGET_FILE:geosph>"
+  FAULT_INJECTION_LIBRARY="$<TARGET_FILE:geosph_fault_injection>")
+add_dependencies(test_fault_injection geosph geosph_fault_injection)
 geosph_test(test_compare unit)
 target_compile_definitions(test_compare PRIVATE GEOSPH_BINARY="$<TARGET_FILE:geosph>")
 add_dependencies(test_compare geosph)

@@ -1,7 +1,12 @@
 // What a run leaves behind: names and formats other tools read, and the command line's contract.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -52,6 +57,21 @@ TEST(Outputs, RunWritesParaViewHdf5ProbesAndSummary) {
         "\"results\"", "\"level_difference\"", "\"pile_crossings\""})
     EXPECT_NE(summary.find(key), std::string::npos) << key;
   EXPECT_GT(out.report.steps, 0u);
+  // Every file names the run that wrote it (probes.csv keeps its plain header: t,<probes>).
+  const auto id_at = summary.find("\"run_id\": \"") + 11;
+  const std::string run_id = summary.substr(id_at, summary.find('"', id_at) - id_at);
+  ASSERT_FALSE(run_id.empty());
+  EXPECT_NE(pvd.find("<!-- geosph run " + run_id + " -->"), std::string::npos) << pvd;
+  vtkNew<vtkXMLPolyDataReader> frame;
+  frame->SetFileName((d / "sheet_pile_water_00002.vtp").c_str());
+  frame->Update();
+  vtkAbstractArray* frame_run = frame->GetOutput()->GetFieldData()->GetAbstractArray("run_id");
+  ASSERT_NE(frame_run, nullptr);
+  EXPECT_EQ(frame_run->GetVariantValue(0).ToString(), run_id);
+  EXPECT_NE(read(d / "sheet_pile.h5").find(run_id), std::string::npos);
+  // The memory estimate a case is admitted by, beside the peak the run took.
+  EXPECT_NE(summary.find("\"memory_estimate_bytes\""), std::string::npos);
+  EXPECT_NE(summary.find("\"peak_memory_bytes\""), std::string::npos);
   const std::string resolved = read(d / "sheet_pile.resolved.yaml");
   EXPECT_NE(resolved.find("particles.dx: 0.04"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("phases.0.xsph: 0.001"), std::string::npos) << resolved;
@@ -226,4 +246,28 @@ TEST(CommandLine, BenchPrintsOneLinePerThreadCount) {
   EXPECT_EQ(run(dam_break + " --repeat 0"), 2);
   EXPECT_EQ(run("/nonexistent.yaml"), 2);
   EXPECT_NE(read(log).find("/nonexistent.yaml"), std::string::npos);
+}
+
+// The memory a case is admitted by bounds what its run takes, and not by much: the growth of
+// the process's peak over a short run with frames, checkpoints and the .h5 (131,018 particles).
+TEST(Outputs, MemoryEstimateBoundsTheRunsPeak) {
+  rusage before{};
+  getrusage(RUSAGE_SELF, &before);
+  CaseRequest rq;
+  rq.file = std::string(GEOSPH_SOURCE_DIR) + "/cases/bench/soil_collapse_2d.yaml";
+  rq.overrides = {"particles.dx=0.002", "time.end=1e-4", "output.frame_interval=4e-5"};
+  rq.out_dir = (fs::path(testing::TempDir()) / "geosph_memory").string();
+  rq.quiet = true;
+  rq.overwrite = true;  // the folder of an earlier test run
+  rq.threads = 1;
+  const auto out = run_case(rq);
+  rusage after{};
+  getrusage(RUSAGE_SELF, &after);
+  const double grown = (after.ru_maxrss - before.ru_maxrss) * 1024.0;
+  const std::string summary = read(fs::path(rq.out_dir) / "summary.json");
+  const auto at = summary.find("\"memory_estimate_bytes\": ") + 25;
+  const double estimate = std::stod(summary.substr(at, summary.find(',', at) - at));
+  EXPECT_GE(out.report.frames, 2);
+  EXPECT_GE(estimate, grown);
+  EXPECT_LE(estimate, 1.5 * grown);
 }

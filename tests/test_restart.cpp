@@ -30,6 +30,13 @@ std::string read(const fs::path& p) {
   return ss.str();
 }
 
+// A collection's text without the line naming the run that wrote it (a restart is a new run).
+std::string without_run_id(std::string text) {
+  const auto at = text.find("<!-- geosph run ");
+  if (at != std::string::npos) text.erase(at, text.find('\n', at) + 1 - at);
+  return text;
+}
+
 std::vector<fs::path> checkpoints(const std::string& out) {
   std::vector<fs::path> all;
   for (const auto& e : fs::directory_iterator(fs::path(out) / "checkpoints"))
@@ -99,7 +106,8 @@ TEST(Restart, ContinuesBitForBitAndKeepsTheOutputs) {
   EXPECT_EQ(full.report.steps, resumed.report.steps);
   EXPECT_LT(resumed.report.steps_this_run, full.report.steps_this_run);
   EXPECT_EQ(read(fs::path(a) / "probes.csv"), read(fs::path(b) / "probes.csv"));
-  EXPECT_EQ(read(fs::path(a) / "sheet_pile.pvd"), read(fs::path(b) / "sheet_pile.pvd"));
+  EXPECT_EQ(without_run_id(read(fs::path(a) / "sheet_pile.pvd")),
+            without_run_id(read(fs::path(b) / "sheet_pile.pvd")));
   EXPECT_EQ(full.results.at("pile_crossings"), resumed.results.at("pile_crossings"));
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <set>
@@ -13,6 +14,7 @@
 #include "boundaries/wall_geometry.hpp"
 #include "core/lattice.hpp"
 #include "core/piecewise_linear.hpp"
+#include "core/run/memory.hpp"
 #include "core/schedule.hpp"
 
 namespace geosph {
@@ -57,9 +59,44 @@ struct Geometry {
   double volume_fraction = 1.0;                     // a particle's volume over dx^D
 };
 
+// The memory the particles planned so far will take in the run, checked before each block or
+// wall is allocated: a case that cannot fit is refused with the estimate, never a bad_alloc.
+struct MemoryBudget {
+  double available = available_memory_bytes();
+  double particles = 0.0, bytes = kRunOverheadBytes;
+
+  void add(const Config& c, const std::string& key, double count, double bytes_each) {
+    particles += count;
+    bytes += count * bytes_each;
+    if (bytes <= available) return;
+    std::ostringstream os;
+    os.precision(3);
+    os << "the case would need about " << memory_size(bytes) << " for its " << particles
+       << " particles (about " << static_cast<long>(bytes / particles)
+       << " bytes each), more than this machine has available (" << memory_size(available)
+       << "); use a coarser particles.dx or a smaller domain";
+    c.fail(key, os.str());
+  }
+};
+
+// Rows of wall particles a fluid or soil particle half a spacing from the wall's face reaches
+// with its kernel support: the wall must have them, or its kernel sums fall short at the face.
+int rows_for_support(double support, double dx) {
+  return std::max(1, static_cast<int>(std::ceil(support / dx - 1.0 - 1e-9)));
+}
+
+std::string thickness_message(int rows, double support, double dx, int need) {
+  std::ostringstream os;
+  os << "the wall is " << rows << (rows == 1 ? " row" : " rows") << " (" << rows * dx
+     << " m) thick across its face; the kernel's support (2h = " << support / dx << " dx) needs "
+     << need << " rows at dx = " << dx << ": make it at least " << need * dx << " m thick";
+  return os.str();
+}
+
 template <int D>
 Geometry<D> wall_geometry(const Config& wc, double dx, int layers, int refinement,
-                          double max_particles) {
+                          double max_particles, MemoryBudget& memory, double bytes_each,
+                          double support) {
   Geometry<D> g;
   const bool box = wc.has("box"), seg = wc.has("segment"), poly = wc.has("polyline"),
              block = wc.has("block");
@@ -82,6 +119,17 @@ Geometry<D> wall_geometry(const Config& wc, double dx, int layers, int refinemen
                         std::to_string(static_cast<long>(max_particles)) + " particles");
     Vec<D> normal = b.vec<D>("normal", Vec<D>::Zero());
     if (normal.norm() > 0.0) normal.normalize();
+    int axis = -1, axes = 0;
+    for (int d = 0; d < D; ++d)
+      if (normal[d] != 0.0) {
+        axis = d;
+        ++axes;
+      }
+    if (axes == 1) {
+      const int rows = static_cast<int>(std::lround((hi[axis] - lo[axis]) / dx));
+      const int need = rows_for_support(support, dx);
+      if (rows < need) b.fail("max", thickness_message(rows, support, dx, need));
+    }
     b.done();
     // Refined along the face (the axes the normal has no part on), one spacing across it.
     Vec<D> spacing = Vec<D>::Constant(dx);
@@ -101,6 +149,7 @@ Geometry<D> wall_geometry(const Config& wc, double dx, int layers, int refinemen
         wc.fail("refinement", "the wall would have more than " +
                                   std::to_string(static_cast<long>(max_particles)) + " particles");
     }
+    memory.add(b, "max", count / g.volume_fraction, bytes_each);
     for (const auto& x : lattice_box<D>(lo, hi, spacing)) g.points.push_back({x, normal});
     return g;
   }
@@ -120,6 +169,7 @@ Geometry<D> wall_geometry(const Config& wc, double dx, int layers, int refinemen
       b.fail("max", "the wall would have more than " +
                         std::to_string(static_cast<long>(max_particles)) +
                         " particles (raise particles.max)");
+    memory.add(b, "max", count - inner, bytes_each);
     std::vector<int> open;
     const char* faces[6] = {"left", "right", "bottom", "top", "front", "back"};
     std::vector<std::string> allowed;
@@ -168,6 +218,7 @@ Geometry<D> wall_geometry(const Config& wc, double dx, int layers, int refinemen
         s.fail(seg ? "to" : "points", "the wall would have more than " +
                                           std::to_string(static_cast<long>(max_particles)) +
                                           " particles");
+      memory.add(s, seg ? "to" : "points", length / dx * layers, bytes_each);
       for (std::size_t k = 0; k + 1 < corners.size(); ++k) {
         if ((corners[k + 1] - corners[k]).norm() < dx)
           s.fail(seg ? "to" : "points", "each segment must be at least one spacing long");
@@ -368,6 +419,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   std::vector<std::string> names;
   std::set<std::string> taken;
   double planned = 0.0;
+  MemoryBudget memory;
   const auto phase_list = root.list("phases");
   if (phase_list.empty())
     root.fail("phases", "is required: a list of layers, e.g. [{name: water, model: water, ...}]");
@@ -391,6 +443,10 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
         b.fail("max", "the blocks would make more than " +
                           std::to_string(static_cast<long>(max_particles)) +
                           " particles at dx = " + std::to_string(dx) + " (raise particles.max)");
+      // The placed lattice and the layer it fills exist together while the phase places it.
+      memory.add(b, "max", count,
+                 run_bytes_per_particle(world.layers[layer]) +
+                     frame_bytes_per_particle(world.layers[layer]) + sizeof(PlacedParticle<D>));
       for (int d = 0; d < D; ++d)
         if (!(hi[d] - lo[d] >= dx))
           b.fail("max", "must be at least one spacing above min on every axis");
@@ -458,10 +514,21 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     if (!taken.insert(name).second) wc.fail("name", "two layers named '" + name + "'");
     const std::string model = wc.string("model", "dummy");
     if (!reg.walls.contains(model)) wc.fail("model", reg.walls.unknown_message(model));
-    const int layers = wc.integer("layers", 3, Range::closed(1, 20));
+    // A box's rows: by default enough for a particle at its face to find the whole support.
+    const double support = kernel_support(world.kernel);
+    const int full_rows = std::max(3, static_cast<int>(std::ceil(support / dx - 0.5 - 1e-9)));
+    const int layers = wc.integer("layers", full_rows, Range::closed(1, 20));
+    if (wc.has("box") && layers < rows_for_support(support, dx))
+      wc.fail("layers", thickness_message(layers, support, dx, rows_for_support(support, dx)));
     const int refinement = wc.integer("refinement", 1, Range::closed(1, 4));
-    const Geometry<D> geo = wall_geometry<D>(wc, dx, layers, refinement, max_particles);
     const std::vector<std::size_t> held = held_layers(wc, names);
+    // A wall particle per held layer, each with a normal and a few fields its model declares.
+    ParticleSet<D> bare;
+    bare.add_vector("normal");
+    bare.add_tensor("stress");
+    const double wall_bytes = static_cast<double>(held.size()) * run_bytes_per_particle(bare);
+    const Geometry<D> geo =
+        wall_geometry<D>(wc, dx, layers, refinement, max_particles, memory, wall_bytes, support);
     std::map<std::string, std::size_t> made;
     Thin thin{name, {}, geo.segments};
     for (std::size_t k = 0; k < held.size(); ++k) {
@@ -624,6 +691,13 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     sim.schedule();
   } catch (const ScheduleError& e) {
     root.fail_here(std::string("the step's stages cannot be ordered: ") + e.what());
+  }
+  // With every layer's fields declared, the estimate is made of what was built.
+  cs->memory_estimate = run_memory_bytes(world.layers);
+  if (cs->memory_estimate > memory.available) {
+    MemoryBudget built{memory.available, 0.0, 0.0};
+    built.add(parts, "dx", static_cast<double>(world.particle_count()),
+              cs->memory_estimate / static_cast<double>(world.particle_count()));
   }
   cs->options.case_name = cs->name;
   cs->options.case_text = case_text(root);

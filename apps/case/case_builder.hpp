@@ -24,6 +24,7 @@ struct Case {
   std::vector<std::unique_ptr<Result>> results;
   std::vector<Counter> counters;
   RunOptions options;
+  double memory_estimate = 0.0;  // bytes the run will take (core/run/memory.hpp), from the build
 };
 
 // 2 or 3, from the case's `dimension` key.

@@ -1,6 +1,7 @@
 #include "apps/case/run_built.hpp"
 
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <filesystem>
 
@@ -19,6 +20,7 @@ CaseOutcome run_built_case(Case<D>& cs, const CaseRequest& rq) {
   cs.options.restart_file = rq.restart;
   cs.options.force = rq.force;
   const OutputFolder folder(out.out_dir, cs.name, output_folder_use(rq));
+  cs.options.run_id = folder.run_id();
   cs.options.resolved_text = "# run " + folder.run_id() + "\n" + cs.options.resolved_text;
   write_text_atomically(
       (std::filesystem::path(out.out_dir) / (cs.name + ".resolved.yaml")).string(),
@@ -52,9 +54,21 @@ CaseOutcome run_built_case(Case<D>& cs, const CaseRequest& rq) {
   if (!rep.forced_restart.empty()) s.set("restart_forced_past", rep.forced_restart);
   s.set("threads", static_cast<double>(omp_get_max_threads()));
   s.set("frames", static_cast<double>(rep.frames));
+  // The estimate a case is admitted by, beside what the process took (its peak resident set).
+  s.set("memory_estimate_bytes", cs.memory_estimate);
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  s.set("peak_memory_bytes", static_cast<double>(usage.ru_maxrss) * 1024.0);
   s.set("results", results);
-  write_text_atomically((std::filesystem::path(out.out_dir) / "summary.json").string(),
-                        s.str() + "\n");
+  try {
+    write_text_atomically((std::filesystem::path(out.out_dir) / "summary.json").string(),
+                          s.str() + "\n");
+  } catch (const WriteError& e) {
+    throw WriteError(std::string(e.what()) + "; the run reached its end; " +
+                     (rep.last_checkpoint.empty()
+                          ? "no checkpoint was written"
+                          : "the last good checkpoint is " + rep.last_checkpoint));
+  }
   return out;
 }
 

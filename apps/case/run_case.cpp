@@ -10,6 +10,7 @@
 #include "apps/case/run_built.hpp"
 #include "apps/case/strength_reduction.hpp"
 #include "core/run/io/atomic_file.hpp"
+#include "core/run/memory.hpp"
 
 namespace geosph {
 
@@ -38,25 +39,31 @@ CaseOutcome run_dim(const Config& root, const CaseRequest& rq) {
 
 namespace {
 template <int D>
-std::string stages_of(const Config& root) {
+CaseCheck check_built(const Config& root) {
   // build_case has ordered the stages already (an error there is a case error).
   auto cs = build_case<D>(root, case_registries<D>(root, builtin_registries<D>()));
-  std::string out = describe(cs->sim.schedule());
-  out += "time scheme: " + cs->sim.scheme->name() + "; the time levels it steps:\n";
-  for (const auto& line : cs->sim.integrator().describe()) out += "   " + line + "\n";
+  CaseCheck out;
+  std::ostringstream size;
+  size << cs->sim.world.particle_count() << " particles in " << cs->sim.world.layers.size()
+       << " layers; a run takes about " << memory_size(cs->memory_estimate) << " (of "
+       << memory_size(available_memory_bytes()) << " available)";
+  out.size = size.str();
+  out.stages = describe(cs->sim.schedule());
+  out.stages += "time scheme: " + cs->sim.scheme->name() + "; the time levels it steps:\n";
+  for (const auto& line : cs->sim.integrator().describe()) out.stages += "   " + line + "\n";
   return out;
 }
 }  // namespace
 
-std::string check_case(const std::string& file, const std::vector<std::string>& overrides,
-                       bool load_plugins) {
+CaseCheck check_case(const std::string& file, const std::vector<std::string>& overrides,
+                     bool load_plugins) {
   const Config root = Config::load_file(file, overrides);
   if (root.has("plugins") && !load_plugins)
     root.fail("plugins",
               "the case loads libraries, and a library runs code as it loads: geosph check "
               "loads them only when asked (--load-plugins)");
   if (root.has("strength_reduction")) check_strength_reduction(root);
-  return case_dimension(root) == 2 ? stages_of<2>(root) : stages_of<3>(root);
+  return case_dimension(root) == 2 ? check_built<2>(root) : check_built<3>(root);
 }
 
 CaseOutcome run_case(const CaseRequest& rq) {

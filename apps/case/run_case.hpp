@@ -36,12 +36,18 @@ struct CaseOutcome {
   std::map<std::string, double> results;  // probe finals, named results and counters
 };
 
+// What `geosph check` reports of a valid case: its size and the step's stages.
+struct CaseCheck {
+  std::string size;    // particles and the memory a run will take
+  std::string stages;  // the stage list (`geosph check --stages`)
+};
+
 // Validates only, the order of the step's stages included; throws ConfigError with file, line,
-// column and key on bad input. Returns the stage list (`geosph check --stages`).
-// A case that names plugins is checked only with `load_plugins` (a library runs code as it loads:
-// checking someone else's case must not run it).
-std::string check_case(const std::string& file, const std::vector<std::string>& overrides,
-                       bool load_plugins = false);
+// column and key on bad input. A case whose particles would not fit in memory is refused before
+// they are allocated. A case that names plugins is checked only with `load_plugins` (a library
+// runs code as it loads: checking someone else's case must not run it).
+CaseCheck check_case(const std::string& file, const std::vector<std::string>& overrides,
+                     bool load_plugins = false);
 
 CaseOutcome run_case(const CaseRequest& request);
 

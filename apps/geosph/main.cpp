@@ -215,12 +215,9 @@ int main(int argc, char** argv) {
   }
   try {
     if (cmd == "check") {
-      const std::string list = geosph::check_case(rq.file, rq.overrides, load_plugins);
-      if (stages)
-        std::printf("%s: ok; the stages of one step, in run order:\n%s", rq.file.c_str(),
-                    list.c_str());
-      else
-        std::printf("%s: ok\n", rq.file.c_str());
+      const auto report = geosph::check_case(rq.file, rq.overrides, load_plugins);
+      std::printf("%s: ok: %s\n", rq.file.c_str(), report.size.c_str());
+      if (stages) std::printf("the stages of one step, in run order:\n%s", report.stages.c_str());
       return 0;
     }
     const auto out = geosph::run_case(rq);

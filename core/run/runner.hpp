@@ -33,6 +33,7 @@ namespace geosph {
 struct RunOptions {
   std::string out_dir;
   std::string case_name;
+  std::string run_id;         // written into every frame and collection (empty: none)
   std::string case_text;      // the case as given (after --set)
   std::string resolved_text;  // every key with the value used, defaults included
   double end_time = 1.0;
@@ -205,7 +206,7 @@ class Runner {
   }
 
   void start_outputs() {
-    if (opt_.vtk) pvd_.emplace(base_ + ".pvd");
+    if (opt_.vtk) pvd_.emplace(base_ + ".pvd", opt_.run_id);
     if (opt_.hdf5)
       h5_ = std::make_unique<Hdf5Writer>(base_ + ".h5", opt_.case_text, opt_.resolved_text, D);
     errno = 0;
@@ -260,7 +261,7 @@ class Runner {
     csv_.open(csv_path(), std::ios::app);
 
     if (opt_.vtk) {
-      pvd_.emplace(base_ + ".pvd");
+      pvd_.emplace(base_ + ".pvd", opt_.run_id);
       for (std::size_t f = 0; f < frame_times_.size(); ++f)
         for (std::size_t l = 0; l < w.layers.size(); ++l)
           pvd_->add(frame_times_[f], static_cast<int>(l), vtp_name(l, static_cast<int>(f)));
@@ -310,7 +311,8 @@ class Runner {
     frame_times_.push_back(w.t);
     if (pvd_) {
       for (std::size_t l = 0; l < w.layers.size(); ++l) {
-        write_vtp<D>((std::filesystem::path(opt_.out_dir) / vtp_name(l, f)).string(), w.layers[l]);
+        write_vtp<D>((std::filesystem::path(opt_.out_dir) / vtp_name(l, f)).string(), w.layers[l],
+                     opt_.run_id);
         pvd_->add(w.t, static_cast<int>(l), vtp_name(l, f));
       }
       pvd_->write();

@@ -35,11 +35,15 @@ inline std::string temporary_name(const std::string& path) {
   return path + ".tmp";
 }
 
+// A file that cannot be moved into place is removed: nothing is left under a temporary name.
 inline void commit_file(const std::string& path) {
   std::error_code ec;
   std::filesystem::rename(temporary_name(path), path, ec);
-  if (ec)
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary_name(path), ignored);
     throw WriteError("cannot move " + temporary_name(path) + " to " + path + ": " + ec.message());
+  }
 }
 
 // Never renames a file that was not written whole: on a failed write the partial one is removed.

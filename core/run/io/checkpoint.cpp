@@ -176,7 +176,7 @@ void write_checkpoint(const std::string& path, const World<D>& w, const StateMap
   const std::string tmp = temporary_name(path);
   errno = 0;
   hid_t f = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (f < 0) throw WriteError("cannot create checkpoint " + tmp + ": " + os_error());
+  if (f < 0) discard_failed_write(tmp, "cannot create checkpoint " + tmp);
   try {
     hdf5::double_attribute(f, "format", kFormat);
     hdf5::double_attribute(f, "dimension", D);

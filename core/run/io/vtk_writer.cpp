@@ -2,11 +2,13 @@
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cerrno>
@@ -41,7 +43,7 @@ void add_scalars(vtkPolyData* pd, const std::string& name, const std::vector<dou
 }  // namespace
 
 template <int D>
-void write_vtp(const std::string& path, const ParticleSet<D>& layer) {
+void write_vtp(const std::string& path, const ParticleSet<D>& layer, const std::string& run_id) {
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToDouble();
   pts->SetNumberOfPoints(static_cast<vtkIdType>(layer.size()));
@@ -81,6 +83,12 @@ void write_vtp(const std::string& path, const ParticleSet<D>& layer) {
     }
     pd->GetPointData()->AddArray(a);
   }
+  if (!run_id.empty()) {
+    vtkNew<vtkStringArray> run;
+    run->SetName("run_id");
+    run->InsertNextValue(run_id);
+    pd->GetFieldData()->AddArray(run);
+  }
   vtkObject::GlobalWarningDisplayOff();  // a failed write is reported once, below
   vtkNew<vtkXMLPolyDataWriter> w;
   const std::string tmp = temporary_name(path);
@@ -94,7 +102,9 @@ void write_vtp(const std::string& path, const ParticleSet<D>& layer) {
 
 void PvdCollection::write() const {
   std::ostringstream os;
-  os << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
+  os << "<?xml version=\"1.0\"?>\n";
+  if (!run_id_.empty()) os << "<!-- geosph run " << run_id_ << " -->\n";
+  os << "<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
   os.precision(10);
   for (const auto& e : entries_)
     os << "    <DataSet timestep=\"" << e.time << "\" part=\"" << e.part << "\" file=\"" << e.file
@@ -103,7 +113,7 @@ void PvdCollection::write() const {
   write_text_atomically(path_, os.str());
 }
 
-template void write_vtp<2>(const std::string&, const ParticleSet<2>&);
-template void write_vtp<3>(const std::string&, const ParticleSet<3>&);
+template void write_vtp<2>(const std::string&, const ParticleSet<2>&, const std::string&);
+template void write_vtp<3>(const std::string&, const ParticleSet<3>&, const std::string&);
 
 }  // namespace geosph

@@ -8,12 +8,15 @@
 
 namespace geosph {
 
+// `run_id` goes into the file's field data, so that a frame names the run that wrote it.
 template <int D>
-void write_vtp(const std::string& path, const ParticleSet<D>& layer);
+void write_vtp(const std::string& path, const ParticleSet<D>& layer,
+               const std::string& run_id = {});
 
 class PvdCollection {
  public:
-  explicit PvdCollection(std::string path) : path_(std::move(path)) {}
+  PvdCollection(std::string path, std::string run_id)
+      : path_(std::move(path)), run_id_(std::move(run_id)) {}
   void add(double time, int part, const std::string& file) {
     entries_.push_back({time, part, file});
   }
@@ -25,7 +28,7 @@ class PvdCollection {
     int part;
     std::string file;
   };
-  std::string path_;
+  std::string path_, run_id_;
   std::vector<Entry> entries_;
 };
 

@@ -1,0 +1,10 @@
+# expect: key 'phases.0.blocks.0.max': the case would need about
+name: bad
+particles: {dx: 1.0e-5, max: 1.0e12}
+time: {end: 0.1}
+phases:
+  - name: water
+    model: water
+    eos: {model: tait, sound_speed: 20}
+    blocks:
+      - {min: [0, 0], max: [10, 10]}
