@@ -17,6 +17,7 @@ option(GEOSPH_TESTS "Build the GoogleTest suite" ON)
 option(GEOSPH_LONG_TESTS "Build the benchmarks too long for CI (ctest -L long)" OFF)
 option(GEOSPH_FUZZ "Build the libFuzzer target for the case loader (clang)" OFF)
 option(GEOSPH_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+option(GEOSPH_MICRO "Build the Google Benchmark micro-benchmarks where libbenchmark is found" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -44,18 +45,21 @@ endif()
 add_library(geosph_core
   core/config.cpp
   core/run/results.cpp
-  core/run/probes/register.cpp
+  core/run/probes/register.cpp)
+target_include_directories(geosph_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(geosph_core PUBLIC Eigen3::Eigen yaml-cpp geosph_warnings)
+if(GEOSPH_OPENMP)
+  target_link_libraries(geosph_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
+# core's output: ParaView frames, HDF5 fields and checkpoints, the run's folder.
+add_library(geosph_io
   core/run/io/vtk_writer.cpp
   core/run/io/hdf5_writer.cpp
   core/run/io/checkpoint.cpp
   core/run/io/output_folder.cpp)
-target_include_directories(geosph_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(geosph_core SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(geosph_core PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} geosph_warnings
-  PRIVATE ${VTK_LIBRARIES})
-if(GEOSPH_OPENMP)
-  target_link_libraries(geosph_core PUBLIC OpenMP::OpenMP_CXX)
-endif()
+target_include_directories(geosph_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
+target_link_libraries(geosph_io PUBLIC geosph_core ${HDF5_C_LIBRARIES} PRIVATE ${VTK_LIBRARIES})
 
 add_library(geosph_constitutive constitutive/eos/register.cpp constitutive/soil/register.cpp)
 target_link_libraries(geosph_constitutive PUBLIC geosph_core)
@@ -66,11 +70,16 @@ target_link_libraries(geosph_phases PUBLIC geosph_constitutive geosph_core)
 add_library(geosph_boundaries boundaries/register.cpp)
 target_link_libraries(geosph_boundaries PUBLIC geosph_core)
 
-# Case loading and running, shared by the CLI, the benchmark and the tests.
-add_library(geosph_case apps/case/case_builder.cpp apps/case/plugins.cpp apps/case/register_builtins.cpp
-  apps/case/run_case.cpp apps/case/run_built.cpp apps/case/strength_reduction.cpp
-  apps/compare/compare.cpp)
-target_link_libraries(geosph_case PUBLIC geosph_constitutive geosph_phases geosph_boundaries geosph_core ${CMAKE_DL_LIBS})
+# Case loading: a case file to a built simulation (what the fuzz target needs, and no more).
+add_library(geosph_loader apps/case/case_builder.cpp apps/case/plugins.cpp
+  apps/case/register_builtins.cpp)
+target_link_libraries(geosph_loader PUBLIC geosph_constitutive geosph_phases geosph_boundaries
+  geosph_core ${CMAKE_DL_LIBS})
+
+# Case running, shared by the CLI, the benchmark and the tests.
+add_library(geosph_case apps/case/run_case.cpp apps/case/run_built.cpp
+  apps/case/strength_reduction.cpp apps/compare/compare.cpp)
+target_link_libraries(geosph_case PUBLIC geosph_loader geosph_io)
 
 add_executable(geosph apps/geosph/main.cpp)
 target_link_libraries(geosph PRIVATE geosph_case)
@@ -88,8 +97,10 @@ target_link_libraries(geosph-bench PRIVATE geosph_case)
 set_target_properties(geosph-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR} ENABLE_EXPORTS ON)
 
 # Google Benchmark micro-benchmarks of the hot path (Debian's libbenchmark-dev), when present.
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
+if(GEOSPH_MICRO)
+  find_package(benchmark QUIET)
+endif()
+if(GEOSPH_MICRO AND benchmark_FOUND)
   add_executable(geosph-micro apps/bench/micro.cpp)
   target_link_libraries(geosph-micro PRIVATE geosph_case benchmark::benchmark)
   target_compile_definitions(geosph-micro PRIVATE GEOSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -99,7 +110,7 @@ endif()
 if(GEOSPH_FUZZ)
   enable_testing()
   add_executable(fuzz_case_loader tests/fuzz/fuzz_case_loader.cpp)
-  target_link_libraries(fuzz_case_loader PRIVATE geosph_case)
+  target_link_libraries(fuzz_case_loader PRIVATE geosph_loader)
   target_link_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer)
   set_target_properties(fuzz_case_loader PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
   # Bounded and seeded, so that a CI run is repeatable.

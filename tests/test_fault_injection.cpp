@@ -13,11 +13,19 @@
 
 #include "apps/case/case_builder.hpp"
 #include "core/run/io/checkpoint.hpp"
+#include "tests/output_files.hpp"
 
 using namespace geosph;
+using testing_support::without_run_id;
 namespace fs = std::filesystem;
 
 namespace {
+std::string read(const fs::path& p) {
+  return testing_support::read_text(p);
+}
+std::vector<fs::path> checkpoints(const fs::path& out) {
+  return testing_support::checkpoints_in(out);
+}
 const std::string geosph_binary = GEOSPH_BINARY;
 const std::string shim = FAULT_INJECTION_LIBRARY;
 const std::string sheet_pile = std::string(GEOSPH_SOURCE_DIR) + "/cases/sheet_pile/sheet_pile.yaml";
@@ -25,20 +33,6 @@ const std::string args =
     " --quiet --threads 1 --set particles.dx=0.04 --set time.end=0.4"
     " --set output.frame_interval=0.1 --set output.checkpoint_interval=0.1"
     " --set output.checkpoints_kept=10";
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// A collection's text without the line naming the run that wrote it (a restart is a new run).
-std::string without_run_id(std::string text) {
-  const auto at = text.find("<!-- geosph run ");
-  if (at != std::string::npos) text.erase(at, text.find('\n', at) + 1 - at);
-  return text;
-}
 
 fs::path scratch(const std::string& name) {
   return fs::path(testing::TempDir()) / name;
@@ -53,14 +47,6 @@ int geosph(const std::string& env, const std::string& extra, std::string& log,
   const int status = std::system(command.c_str());
   log = read(log_file);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::vector<fs::path> checkpoints(const fs::path& out) {
-  std::vector<fs::path> all;
-  for (const auto& e : fs::directory_iterator(out / "checkpoints"))
-    if (e.path().extension() == ".h5") all.push_back(e.path());
-  std::sort(all.begin(), all.end());
-  return all;
 }
 
 // The particle state a checkpoint holds, every field.

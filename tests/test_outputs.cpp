@@ -1,4 +1,5 @@
 // What a run leaves behind: names and formats other tools read, and the command line's contract.
+#include <fnmatch.h>
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -46,6 +47,20 @@ TEST(Outputs, RunWritesParaViewHdf5ProbesAndSummary) {
   EXPECT_TRUE(fs::exists(d / "sheet_pile.resolved.yaml"));
   for (const auto& e : fs::directory_iterator(d))
     EXPECT_EQ(e.path().string().find(".tmp"), std::string::npos) << "left behind: " << e.path();
+  // Each layer's frames glob alone as <case>_<layer>_?????.vtp, and every frame is one layer's.
+  std::size_t globbed = 0, frames = 0;
+  for (const auto& e : fs::directory_iterator(d)) {
+    if (e.path().extension() != ".vtp") continue;
+    ++frames;
+    int layers = 0;
+    for (const char* layer : {"water", "tank", "pile"})
+      layers += fnmatch(("sheet_pile_" + std::string(layer) + "_?????.vtp").c_str(),
+                        e.path().filename().c_str(), 0) == 0;
+    EXPECT_EQ(layers, 1) << e.path();
+    globbed += layers;
+  }
+  EXPECT_EQ(globbed, frames);
+  EXPECT_EQ(frames, 9u);  // three layers, frames at 0, 0.1 and 0.2 s
   const std::string pvd = read(d / "sheet_pile.pvd");
   EXPECT_NE(pvd.find("<DataSet timestep=\"0\" part=\"0\" file=\"sheet_pile_water_00000.vtp\"/>"),
             std::string::npos);
@@ -221,6 +236,27 @@ TEST(CommandLine, ARunOwnsItsOutputFolder) {
 }
 
 // geosph-bench: one JSON line per thread count, the runs alternating, the fastest reported.
+// Threads wait at barriers by sleeping unless the user chose a policy: spinning threads starve
+// other processes on the same cores (docs/PERFORMANCE.md, the wait policy).
+TEST(CommandLine, ThreadsWaitPassivelyUnlessTheUserChoseAPolicy) {
+  const std::string geosph = GEOSPH_BINARY;
+  const fs::path out = fs::path(testing::TempDir()) / "geosph_wait_policy";
+  const std::string run = " run " + sheet_pile +
+                          " --quiet --overwrite --threads 2 --set particles.dx=0.04 --set "
+                          "time.end=0.01 --out " +
+                          out.string();
+  for (const auto& [env, policy] : {std::pair{"env -u OMP_WAIT_POLICY", "passive"},
+                                    std::pair{"OMP_WAIT_POLICY=active", "active"},
+                                    std::pair{"OMP_WAIT_POLICY=PASSIVE", "PASSIVE"}}) {
+    ASSERT_EQ(std::system((std::string(env) + " " + geosph + run).c_str()), 0) << env;
+    const std::string summary = read(out / "summary.json");
+    EXPECT_NE(summary.find("\"omp_wait_policy\": \"" + std::string(policy) + "\""),
+              std::string::npos)
+        << env << "\n"
+        << summary;
+  }
+}
+
 TEST(CommandLine, BenchPrintsOneLinePerThreadCount) {
   const std::string bench = GEOSPH_BENCH_BINARY;
   const std::string log = (fs::path(testing::TempDir()) / "geosph_bench.log").string();
@@ -251,6 +287,13 @@ TEST(CommandLine, BenchPrintsOneLinePerThreadCount) {
 // The memory a case is admitted by bounds what its run takes, and not by much: the growth of
 // the process's peak over a short run with frames, checkpoints and the .h5 (131,018 particles).
 TEST(Outputs, MemoryEstimateBoundsTheRunsPeak) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine are not the run's";
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+  GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine are not the run's";
+#endif
+#endif
   rusage before{};
   getrusage(RUSAGE_SELF, &before);
   CaseRequest rq;

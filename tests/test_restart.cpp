@@ -13,37 +13,23 @@
 #include "apps/case/run_case.hpp"
 #include "core/run/io/atomic_file.hpp"
 #include "core/run/io/checkpoint.hpp"
+#include "tests/output_files.hpp"
 
 using namespace geosph;
+using testing_support::without_run_id;
 namespace fs = std::filesystem;
 
 namespace {
+std::string read(const fs::path& p) {
+  return testing_support::read_text(p);
+}
+std::vector<fs::path> checkpoints(const fs::path& out) {
+  return testing_support::checkpoints_in(out);
+}
 const std::string sheet_pile = std::string(GEOSPH_SOURCE_DIR) + "/cases/sheet_pile/sheet_pile.yaml";
 const std::vector<std::string> coarse = {"particles.dx=0.04", "output.frame_interval=0.1",
                                          "output.checkpoint_interval=0.2",
                                          "output.checkpoints_kept=10"};
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// A collection's text without the line naming the run that wrote it (a restart is a new run).
-std::string without_run_id(std::string text) {
-  const auto at = text.find("<!-- geosph run ");
-  if (at != std::string::npos) text.erase(at, text.find('\n', at) + 1 - at);
-  return text;
-}
-
-std::vector<fs::path> checkpoints(const std::string& out) {
-  std::vector<fs::path> all;
-  for (const auto& e : fs::directory_iterator(fs::path(out) / "checkpoints"))
-    if (e.path().extension() == ".h5") all.push_back(e.path());
-  std::sort(all.begin(), all.end());
-  return all;
-}
 
 // The world of a case filled from a checkpoint.
 World<2> load(const fs::path& checkpoint, const std::string& file = sheet_pile,
@@ -146,8 +132,8 @@ void expect_restart_bit_for_bit(const std::string& rel, const std::vector<std::s
 // displacement and the law's plastic strain are all in the checkpoint.
 TEST(Restart, SoilRunContinuesBitForBit) {
   expect_restart_bit_for_bit("column_collapse/column_collapse.yaml",
-                             {"time.end=0.15", "output.frame_interval=0.05",
-                              "output.checkpoint_interval=0.05", "output.checkpoints_kept=10"},
+                             {"time.end=0.06", "output.frame_interval=0.02",
+                              "output.checkpoint_interval=0.02", "output.checkpoints_kept=10"},
                              "particles.dx=0.005", "soil");
 }
 

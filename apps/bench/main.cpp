@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "apps/case/case_builder.hpp"
+#include "apps/case/wait_policy.hpp"
 
 using namespace geosph;
 
@@ -73,6 +74,7 @@ int usage() {
 // With several thread counts and repeats the runs alternate (1, 2, 1, 2, ...) so that the load of
 // a shared machine falls on all of them alike; each line reports the fastest of its repeats.
 int main(int argc, char** argv) {
+  geosph::start_with_passive_waits(argv);
   std::string file;
   std::vector<std::string> overrides;
   int steps = 200, repeat = 1;
@@ -129,10 +131,11 @@ int main(int argc, char** argv) {
           "\"neighbours_per_particle\": %.2f, \"ns_per_pair\": %.3f, \"peak_rss_mb\": %.1f, "
           "\"bytes_per_particle\": %.0f, \"t\": %.5g, \"repeats\": %d, \"wall_seconds_runs\": "
           "[%s], "
-          "\"speedup_over_first\": %.3f}\n",
+          "\"speedup_over_first\": %.3f, \"omp_wait_policy\": \"%s\"}\n",
           b.name.c_str(), b.particles, b.moving, threads[k], steps, b.wall, b.setup, pps,
           pps / threads[k], pairs / b.moving, b.wall * 1e9 / (pairs * steps), ru.ru_maxrss / 1024.0,
-          ru.ru_maxrss * 1024.0 / b.particles, b.t, repeat, runs.c_str(), best[0].wall / b.wall);
+          ru.ru_maxrss * 1024.0 / b.particles, b.t, repeat, runs.c_str(), best[0].wall / b.wall,
+          geosph::wait_policy().c_str());
     }
     return 0;
   } catch (const std::exception& e) {

@@ -1,3 +1,4 @@
+#include "apps/case/case_builder.hpp"
 #include "apps/case/registries.hpp"
 
 namespace geosph {
@@ -20,5 +21,17 @@ void register_builtins(Registries<D>& r) {
 
 template void register_builtins<2>(Registries<2>&);
 template void register_builtins<3>(Registries<3>&);
+
+template <int D>
+const Registries<D>& builtin_registries() {
+  static const Registries<D> r = [] {
+    Registries<D> x;
+    register_builtins<D>(x);
+    return x;
+  }();
+  return r;
+}
+template const Registries<2>& builtin_registries<2>();
+template const Registries<3>& builtin_registries<3>();
 
 }  // namespace geosph

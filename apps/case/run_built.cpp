@@ -5,6 +5,7 @@
 
 #include <filesystem>
 
+#include "apps/case/wait_policy.hpp"
 #include "core/run/io/atomic_file.hpp"
 #include "core/run/io/output_folder.hpp"
 
@@ -53,6 +54,7 @@ CaseOutcome run_built_case(Case<D>& cs, const CaseRequest& rq) {
   if (!rq.restart.empty()) s.set("restarted_from", rq.restart);
   if (!rep.forced_restart.empty()) s.set("restart_forced_past", rep.forced_restart);
   s.set("threads", static_cast<double>(omp_get_max_threads()));
+  s.set("omp_wait_policy", wait_policy());
   s.set("frames", static_cast<double>(rep.frames));
   // The estimate a case is admitted by, beside what the process took (its peak resident set).
   s.set("memory_estimate_bytes", cs.memory_estimate);

@@ -14,18 +14,6 @@
 
 namespace geosph {
 
-template <int D>
-const Registries<D>& builtin_registries() {
-  static const Registries<D> r = [] {
-    Registries<D> x;
-    register_builtins<D>(x);
-    return x;
-  }();
-  return r;
-}
-template const Registries<2>& builtin_registries<2>();
-template const Registries<3>& builtin_registries<3>();
-
 namespace {
 
 template <int D>

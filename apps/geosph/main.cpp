@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apps/case/run_case.hpp"
+#include "apps/case/wait_policy.hpp"
 #include "apps/compare/compare.hpp"
 #include "core/config.hpp"
 #include "core/run/runner.hpp"
@@ -129,6 +130,7 @@ int compare_command(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  geosph::start_with_passive_waits(argv);
   // HDF5 closes what is still open at exit; after a failed write (a full disk) that crashed
   // (exit 139). Every file geosph writes is closed before it exits.
   H5dont_atexit();
