@@ -98,7 +98,8 @@ namespace {
 // The particles of the row at an axis-aligned face (min = max on one axis, the normal): those
 // within 0.75 dx of its plane and inside its span; each gets an equal share of its area.
 template <int D>
-void share_face(const Config& c, ParticleSet<D>& L, std::vector<double>& area, double dx) {
+void share_face(const Config& c, ParticleSet<D>& L, std::vector<double>& area, double dx,
+                bool placed) {
   const Config f = c.child("face");
   const Vec<D> lo = f.vec<D>("min"), hi = f.vec<D>("max");
   int axis = -1;
@@ -121,7 +122,7 @@ void share_face(const Config& c, ParticleSet<D>& L, std::vector<double>& area, d
       if (d != axis) inside = inside && L.x[i][d] >= lo[d] && L.x[i][d] <= hi[d];
     if (inside) under.push_back(i);
   }
-  if (under.empty())
+  if (under.empty() && placed)
     c.fail("face", "no particle of layer '" + L.name() +
                        "' lies within 0.75 dx of the face: put it on the layer's surface");
   for (std::size_t i : under) area[i] = extent / static_cast<double>(under.size());
@@ -140,7 +141,7 @@ void register_loads(LoadRegistry<D>& r) {
         const std::string area = name + "_area";
         if (L.has_scalar(area)) c.fail("name", "layer '" + layer + "' has a field '" + area + "'");
         L.add_scalar(area);
-        share_face<D>(c, L, L.scalar(area), w.dx);
+        share_face<D>(c, L, L.scalar(area), w.dx, w.placed);
         const Vec<D> traction = c.vec<D>("traction");
         const double ramp = c.number("ramp", 0.0, Range::non_negative());
         return std::make_unique<SurfaceTraction<D>>(name, w.layer_index(layer), area, traction,

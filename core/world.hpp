@@ -28,7 +28,8 @@ struct World {
   Kernel<D> kernel{CubicSpline<D>(1.0)};
   NeighbourSearch<D> neighbours;
   Vec<D> gravity = Vec<D>::Zero();
-  double dx = 0.0;  // initial particle spacing
+  double dx = 0.0;     // initial particle spacing
+  bool placed = true;  // false while a case is only checked: its layers stay empty
   double t = 0.0, dt = 0.0;
   std::size_t step = 0;
 

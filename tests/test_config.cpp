@@ -1,11 +1,14 @@
 // Case loading: every bad input in tests/bad_cases gives its expected message (file, line,
 // column, key) and never a crash; every shipped case validates; --set overrides are checked.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <filesystem>
 #include <fstream>
 
+#include "apps/case/case_builder.hpp"
 #include "apps/case/run_case.hpp"
+#include "apps/case/strength_reduction.hpp"
 #include "core/config.hpp"
 
 using namespace geosph;
@@ -54,6 +57,42 @@ TEST(ShippedCases, AllValidate) {
     EXPECT_NO_THROW(check_case(entry.path().string(), {})) << entry.path();
   }
   EXPECT_GE(count, 4);
+}
+
+// Every shipped case also builds without placing its particles, as a large case's check does:
+// no key then needs a particle to be read and checked.
+TEST(ShippedCases, AllValidateWithoutPlacingTheirParticles) {
+  for (const auto& entry :
+       fs::recursive_directory_iterator(fs::path(GEOSPH_SOURCE_DIR) / "cases")) {
+    if (entry.path().extension() != ".yaml") continue;
+    const Config root = Config::load_file(entry.path().string(), {});
+    if (root.has("strength_reduction")) check_strength_reduction(root);  // reads its keys
+    if (case_dimension(root) == 2) {
+      const auto cs = build_case<2>(root, builtin_registries<2>(), BuildOptions{false});
+      EXPECT_EQ(cs->sim.world.particle_count(), 0u) << entry.path();
+      EXPECT_GT(cs->planned_particles, 0.0) << entry.path();
+    } else {
+      const auto cs = build_case<3>(root, builtin_registries<3>(), BuildOptions{false});
+      EXPECT_EQ(cs->sim.world.particle_count(), 0u) << entry.path();
+      EXPECT_GT(cs->planned_particles, 0.0) << entry.path();
+    }
+  }
+}
+
+// A case too large to place cheaply (12.6 million particles, about 5 GB in a run) is checked
+// key by key: its particles are counted and sized, not made.
+TEST(Check, ALargeCaseIsCheckedWithoutMakingItsParticles) {
+  const std::string file = std::string(GEOSPH_SOURCE_DIR) + "/cases/dam_break/dam_break.yaml";
+  rusage before{};
+  getrusage(RUSAGE_SELF, &before);
+  const auto report = check_case(file, {"particles.dx=0.0002", "particles.max=1e9"});
+  rusage after{};
+  getrusage(RUSAGE_SELF, &after);
+  EXPECT_NE(report.size.find("not placed"), std::string::npos) << report.size;
+  EXPECT_NE(report.size.find("GiB"), std::string::npos) << report.size;
+  EXPECT_LT((after.ru_maxrss - before.ru_maxrss) * 1024.0, 200e6);
+  // A small case is placed: then the checks that need particles run too.
+  EXPECT_EQ(check_case(file, {}).size.find("not placed"), std::string::npos);
 }
 
 TEST(Overrides, SetChangesAValueAndIsValidated) {

@@ -334,10 +334,12 @@ std::vector<std::size_t> held_layers(const Config& wc, const std::vector<std::st
 }  // namespace
 
 template <int D>
-std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg) {
+std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg,
+                                    const BuildOptions& options) {
   auto cs = std::make_unique<Case<D>>();
   auto& sim = cs->sim;
   auto& world = sim.world;
+  world.placed = options.place_particles;
   case_dimension(root);
   cs->name = root.string("name");
   check_name<D>(root, "name", cs->name);
@@ -480,6 +482,14 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       }
       b.done();
       blocks.push_back({lo, hi, b, phases.size()});
+      if (!world.placed) {
+        // Unplaced, a block is held to the domain by its corners.
+        for (int d = 0; d < D; ++d)
+          if (sim.control.check_domain &&
+              (lo[d] < sim.control.domain_min[d] || hi[d] > sim.control.domain_max[d]))
+            b.fail("max", "the block reaches outside the domain; enlarge domain or move it");
+        continue;
+      }
       for (const auto& x : lattice_box<D>(lo, hi, dx)) {
         double top = hi[D - 1];
         if (!surface.empty()) {
@@ -541,7 +551,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       auto& L = world.layers[l];
       L.add_vector("normal");
       const double rho_wall = owner.phase->wall_density();
-      for (const auto& p : geo.points) {
+      for (const auto& p : world.placed ? geo.points : std::vector<WallPoint<D>>{}) {
         L.push_back(p.x, Vec<D>::Zero(), rho_wall * geo.volume_fraction * std::pow(dx, D),
                     rho_wall);
         L.vector("normal").back() = p.normal;
@@ -595,6 +605,10 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
 
   // Each phase places what the walls left of its blocks, with its initial state.
   for (auto& e : phases) {
+    if (!world.placed) {
+      e.phase->place(world, {});
+      continue;
+    }
     const auto drop = carved<D>(e.placed, e.wall_points, dx);
     std::size_t kept = 0;
     for (std::size_t i = 0; i < e.placed.size(); ++i)
@@ -686,15 +700,16 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     rc.done();
   }
   root.done();
-  if (world.particle_count() == 0) root.fail_here("the case has no particles");
+  if (world.placed && world.particle_count() == 0) root.fail_here("the case has no particles");
   try {
     sim.schedule();
   } catch (const ScheduleError& e) {
     root.fail_here(std::string("the step's stages cannot be ordered: ") + e.what());
   }
   // With every layer's fields declared, the estimate is made of what was built.
-  cs->memory_estimate = run_memory_bytes(world.layers);
-  if (cs->memory_estimate > memory.available) {
+  cs->planned_particles = memory.particles;
+  cs->memory_estimate = world.placed ? run_memory_bytes(world.layers) : memory.bytes;
+  if (world.placed && cs->memory_estimate > memory.available) {
     MemoryBudget built{memory.available, 0.0, 0.0};
     built.add(parts, "dx", static_cast<double>(world.particle_count()),
               cs->memory_estimate / static_cast<double>(world.particle_count()));
@@ -705,7 +720,9 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   return cs;
 }
 
-template std::unique_ptr<Case<2>> build_case<2>(const Config&, const Registries<2>&);
-template std::unique_ptr<Case<3>> build_case<3>(const Config&, const Registries<3>&);
+template std::unique_ptr<Case<2>> build_case<2>(const Config&, const Registries<2>&,
+                                                const BuildOptions&);
+template std::unique_ptr<Case<3>> build_case<3>(const Config&, const Registries<3>&,
+                                                const BuildOptions&);
 
 }  // namespace geosph

@@ -24,14 +24,22 @@ struct Case {
   std::vector<std::unique_ptr<Result>> results;
   std::vector<Counter> counters;
   RunOptions options;
-  double memory_estimate = 0.0;  // bytes the run will take (core/run/memory.hpp), from the build
+  double memory_estimate = 0.0;    // bytes the run will take (core/run/memory.hpp), from the build
+  double planned_particles = 0.0;  // those the blocks and walls make
+};
+
+struct BuildOptions {
+  // False: every key is read and checked and nothing is placed (a large case's check); what
+  // needs the particles (walls leaving each layer some, the faces of loads, the domain) waits.
+  bool place_particles = true;
 };
 
 // 2 or 3, from the case's `dimension` key.
 int case_dimension(const Config& root);
 
 template <int D>
-std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& registries);
+std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& registries,
+                                    const BuildOptions& options = {});
 
 // The registries filled with every built-in model, made once.
 template <int D>

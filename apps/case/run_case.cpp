@@ -26,14 +26,30 @@ CaseOutcome run_dim(const Config& root, const CaseRequest& rq) {
 }  // namespace
 
 namespace {
+// A check places the particles of a case up to this many (a few seconds, a few hundred MB);
+// a larger case is checked key by key and its particles left to the run.
+constexpr double kCheckPlacesAtMost = 2e6;
+
 template <int D>
 CaseCheck check_built(const Config& root) {
-  // build_case has ordered the stages already (an error there is a case error).
-  auto cs = build_case<D>(root, case_registries<D>(root, builtin_registries<D>()));
+  // build_case has ordered the stages already (an error there is a case error). An unplaced
+  // build first: it reads every key, and counts and sizes the particles without making them.
+  const auto& registries = case_registries<D>(root, builtin_registries<D>());
+  auto cs = build_case<D>(root, registries, BuildOptions{false});
+  const bool place = cs->planned_particles <= kCheckPlacesAtMost;
+  if (place) cs = build_case<D>(root, registries);
   CaseCheck out;
   std::ostringstream size;
-  size << cs->sim.world.particle_count() << " particles in " << cs->sim.world.layers.size()
-       << " layers; a run takes about " << memory_size(cs->memory_estimate) << " (of "
+  size.precision(3);
+  if (place)
+    size << cs->sim.world.particle_count() << " particles in " << cs->sim.world.layers.size()
+         << " layers";
+  else
+    size << "about " << cs->planned_particles << " particles in " << cs->sim.world.layers.size()
+         << " layers, not placed (more than " << kCheckPlacesAtMost
+         << "; the run places them, and checks then that the walls leave each layer some, the "
+            "faces of loads and the domain)";
+  size << "; a run takes about " << memory_size(cs->memory_estimate) << " (of "
        << memory_size(available_memory_bytes()) << " available)";
   out.size = size.str();
   out.stages = describe(cs->sim.schedule());

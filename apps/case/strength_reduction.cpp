@@ -198,7 +198,9 @@ CaseOutcome sweep(const CaseRequest& rq, const Config& root, const StrengthReduc
 
 template <int D>
 void check_dim(const Config& root, const StrengthReductionSpec& spec) {
-  auto cs = build_case<D>(root, case_registries<D>(root, builtin_registries<D>()));
+  // Unplaced: the sweep's keys and its soil layer need no particles (check_case places them).
+  auto cs =
+      build_case<D>(root, case_registries<D>(root, builtin_registries<D>()), BuildOptions{false});
   reducible_soil<D>(*cs, root, spec.layer);
 }
 

@@ -200,7 +200,8 @@ void register_probes(ProbeRegistry<D>& r) {
               best = (L.x[i] - at).norm();
               id = L.id[i];
             }
-          if (id < 0) c.fail("layer", "layer '" + c.string("layer") + "' has no particles");
+          if (id < 0 && w.placed)
+            c.fail("layer", "layer '" + c.string("layer") + "' has no particles");
         }
         return std::make_unique<DisplacementProbe<D>>(c.string("name"), layer, id);
       },
