@@ -84,6 +84,8 @@ TEST(Outputs, RunWritesParaViewHdf5ProbesAndSummary) {
   ASSERT_NE(frame_run, nullptr);
   EXPECT_EQ(frame_run->GetVariantValue(0).ToString(), run_id);
   EXPECT_NE(read(d / "sheet_pile.h5").find(run_id), std::string::npos);
+  for (const auto& e : fs::directory_iterator(d / "checkpoints"))
+    EXPECT_NE(read(e.path()).find(run_id), std::string::npos) << e.path();
   // The memory estimate a case is admitted by, beside the peak the run took.
   EXPECT_NE(summary.find("\"memory_estimate_bytes\""), std::string::npos);
   EXPECT_NE(summary.find("\"peak_memory_bytes\""), std::string::npos);

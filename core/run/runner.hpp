@@ -334,7 +334,8 @@ class Runner {
     char name[64];
     std::snprintf(name, sizeof name, "_step%010zu.h5", w.step);
     const fs::path path = dir / (opt_.case_name + name);
-    write_checkpoint<D>(path.string(), w, state, opt_.case_text, physics_of(opt_.resolved_text));
+    write_checkpoint<D>(path.string(), w, state, opt_.case_text, physics_of(opt_.resolved_text),
+                        opt_.run_id);
     report_.last_checkpoint = path.string();
     // Keep the newest few.
     std::vector<fs::path> all;

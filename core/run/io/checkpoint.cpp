@@ -171,7 +171,8 @@ std::string physics_of(const std::string& resolved_text) {
 
 template <int D>
 void write_checkpoint(const std::string& path, const World<D>& w, const StateMap& state,
-                      const std::string& case_text, const std::string& physics) {
+                      const std::string& case_text, const std::string& physics,
+                      const std::string& run_id) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const std::string tmp = temporary_name(path);
   errno = 0;
@@ -185,6 +186,7 @@ void write_checkpoint(const std::string& path, const World<D>& w, const StateMap
     hdf5::double_attribute(f, "step", static_cast<double>(w.step));
     hdf5::string_attribute(f, "case", case_text);
     hdf5::string_attribute(f, "physics", physics);
+    if (!run_id.empty()) hdf5::string_attribute(f, "run_id", run_id);
     hid_t layers = H5Gcreate2(f, "layers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     for (const auto& L : w.layers) {
       hid_t g = H5Gcreate2(layers, L.name().c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -336,9 +338,9 @@ std::string read_checkpoint(const std::string& path, World<D>& w, StateMap& stat
 }
 
 template void write_checkpoint<2>(const std::string&, const World<2>&, const StateMap&,
-                                  const std::string&, const std::string&);
+                                  const std::string&, const std::string&, const std::string&);
 template void write_checkpoint<3>(const std::string&, const World<3>&, const StateMap&,
-                                  const std::string&, const std::string&);
+                                  const std::string&, const std::string&, const std::string&);
 template std::string read_checkpoint<2>(const std::string&, World<2>&, StateMap&,
                                         const std::string&, bool);
 template std::string read_checkpoint<3>(const std::string&, World<3>&, StateMap&,

@@ -15,10 +15,11 @@ namespace geosph {
 std::string physics_of(const std::string& resolved_text);
 
 // Format 2: data checksummed (Fletcher-32), the case's physics kept to compare on restart.
-// `physics` is physics_of(the resolved case).
+// `physics` is physics_of(the resolved case); `run_id` names the run that wrote it.
 template <int D>
 void write_checkpoint(const std::string& path, const World<D>& w, const StateMap& state,
-                      const std::string& case_text, const std::string& physics = {});
+                      const std::string& case_text, const std::string& physics = {},
+                      const std::string& run_id = {});
 
 // Replaces the layers' contents (sizes, every field) and the clock by the checkpoint's, after
 // checking them: the format, the clock, every array's length and checksum, and, where `physics`
