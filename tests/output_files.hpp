@@ -1,12 +1,17 @@
 // Reading back what a run wrote, for the restart and fault tests.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "apps/case/case_builder.hpp"
+#include "core/run/io/checkpoint.hpp"
 
 namespace geosph::testing_support {
 
@@ -31,6 +36,39 @@ inline std::vector<std::filesystem::path> checkpoints_in(const std::filesystem::
     if (e.path().extension() == ".h5") all.push_back(e.path());
   std::sort(all.begin(), all.end());
   return all;
+}
+
+// The world of a case filled from one of its checkpoints.
+inline World<2> load_checkpoint(const std::filesystem::path& checkpoint, const std::string& file,
+                                const std::vector<std::string>& overrides) {
+  const Config root = Config::load_file(file, overrides);
+  auto cs = build_case<2>(root, builtin_registries<2>());
+  StateMap state;
+  read_checkpoint<2>(checkpoint.string(), cs->sim.world, state);
+  return std::move(cs->sim.world);
+}
+
+// Bit for bit: the clock, every particle's core fields and every named field.
+inline void expect_same_state(const World<2>& a, const World<2>& b) {
+  ASSERT_EQ(a.step, b.step);
+  EXPECT_EQ(a.t, b.t);
+  ASSERT_EQ(a.layers.size(), b.layers.size());
+  for (std::size_t l = 0; l < a.layers.size(); ++l) {
+    const auto &A = a.layers[l], &B = b.layers[l];
+    ASSERT_EQ(A.size(), B.size()) << A.name();
+    for (std::size_t i = 0; i < A.size(); ++i) {
+      ASSERT_EQ(A.id[i], B.id[i]) << A.name() << " " << i;
+      ASSERT_EQ(A.x[i], B.x[i]) << A.name() << " particle " << A.id[i];
+      ASSERT_EQ(A.v[i], B.v[i]) << A.name() << " particle " << A.id[i];
+      ASSERT_EQ(A.rho[i], B.rho[i]) << A.name() << " particle " << A.id[i];
+      ASSERT_EQ(A.p[i], B.p[i]) << A.name() << " particle " << A.id[i];
+    }
+    // Every named field too: the soil's stress, its previous step, displacement, plastic strain.
+    ASSERT_EQ(A.scalars().size(), B.scalars().size());
+    for (const auto& [k, f] : A.scalars()) EXPECT_EQ(f, B.scalar(k)) << A.name() << " " << k;
+    for (const auto& [k, f] : A.vectors()) EXPECT_EQ(f, B.vector(k)) << A.name() << " " << k;
+    for (const auto& [k, f] : A.tensors()) EXPECT_EQ(f, B.tensor(k)) << A.name() << " " << k;
+  }
 }
 
 }  // namespace geosph::testing_support

@@ -16,6 +16,7 @@
 #include "tests/output_files.hpp"
 
 using namespace geosph;
+using testing_support::expect_same_state;
 using testing_support::without_run_id;
 namespace fs = std::filesystem;
 
@@ -51,26 +52,7 @@ int geosph(const std::string& env, const std::string& extra, std::string& log,
 
 // The particle state a checkpoint holds, every field.
 World<2> load(const fs::path& checkpoint) {
-  const Config root = Config::load_file(sheet_pile, {"particles.dx=0.04"});
-  auto cs = build_case<2>(root, builtin_registries<2>());
-  StateMap state;
-  read_checkpoint<2>(checkpoint.string(), cs->sim.world, state);
-  return std::move(cs->sim.world);
-}
-
-void expect_same_state(const World<2>& a, const World<2>& b) {
-  ASSERT_EQ(a.step, b.step);
-  ASSERT_EQ(a.layers.size(), b.layers.size());
-  for (std::size_t l = 0; l < a.layers.size(); ++l) {
-    const auto &A = a.layers[l], &B = b.layers[l];
-    ASSERT_EQ(A.size(), B.size()) << A.name();
-    EXPECT_EQ(A.id, B.id) << A.name();
-    EXPECT_EQ(A.x, B.x) << A.name();
-    EXPECT_EQ(A.v, B.v) << A.name();
-    EXPECT_EQ(A.rho, B.rho) << A.name();
-    for (const auto& [k, f] : A.scalars()) EXPECT_EQ(f, B.scalar(k)) << A.name() << " " << k;
-    for (const auto& [k, f] : A.vectors()) EXPECT_EQ(f, B.vector(k)) << A.name() << " " << k;
-  }
+  return testing_support::load_checkpoint(checkpoint, sheet_pile, {"particles.dx=0.04"});
 }
 
 // The run that meets no fault (one for each test: ctest runs them side by side).

@@ -16,6 +16,7 @@
 #include "tests/output_files.hpp"
 
 using namespace geosph;
+using testing_support::expect_same_state;
 using testing_support::without_run_id;
 namespace fs = std::filesystem;
 
@@ -31,36 +32,9 @@ const std::vector<std::string> coarse = {"particles.dx=0.04", "output.frame_inte
                                          "output.checkpoint_interval=0.2",
                                          "output.checkpoints_kept=10"};
 
-// The world of a case filled from a checkpoint.
 World<2> load(const fs::path& checkpoint, const std::string& file = sheet_pile,
               const std::vector<std::string>& overrides = {"particles.dx=0.04"}) {
-  const Config root = Config::load_file(file, overrides);
-  auto cs = build_case<2>(root, builtin_registries<2>());
-  StateMap state;
-  read_checkpoint<2>(checkpoint.string(), cs->sim.world, state);
-  return std::move(cs->sim.world);
-}
-
-void expect_same_state(const World<2>& a, const World<2>& b) {
-  ASSERT_EQ(a.step, b.step);
-  EXPECT_EQ(a.t, b.t);
-  ASSERT_EQ(a.layers.size(), b.layers.size());
-  for (std::size_t l = 0; l < a.layers.size(); ++l) {
-    const auto &A = a.layers[l], &B = b.layers[l];
-    ASSERT_EQ(A.size(), B.size()) << A.name();
-    for (std::size_t i = 0; i < A.size(); ++i) {
-      ASSERT_EQ(A.id[i], B.id[i]) << A.name() << " " << i;
-      ASSERT_EQ(A.x[i], B.x[i]) << A.name() << " particle " << A.id[i];
-      ASSERT_EQ(A.v[i], B.v[i]) << A.name() << " particle " << A.id[i];
-      ASSERT_EQ(A.rho[i], B.rho[i]) << A.name() << " particle " << A.id[i];
-      ASSERT_EQ(A.p[i], B.p[i]) << A.name() << " particle " << A.id[i];
-    }
-    // Every named field too: the soil's stress, its previous step, displacement, plastic strain.
-    ASSERT_EQ(A.scalars().size(), B.scalars().size());
-    for (const auto& [k, f] : A.scalars()) EXPECT_EQ(f, B.scalar(k)) << A.name() << " " << k;
-    for (const auto& [k, f] : A.vectors()) EXPECT_EQ(f, B.vector(k)) << A.name() << " " << k;
-    for (const auto& [k, f] : A.tensors()) EXPECT_EQ(f, B.tensor(k)) << A.name() << " " << k;
-  }
+  return testing_support::load_checkpoint(checkpoint, file, overrides);
 }
 
 CaseOutcome run(const std::string& out, double end, const std::string& restart = {}) {
