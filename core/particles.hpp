@@ -61,6 +61,10 @@ class ParticleSet {
   void add_vector(const std::string& key) { vectors_.try_emplace(key, size(), Vec<D>::Zero()); }
   void add_tensor(const std::string& key) { tensors_.try_emplace(key, size(), Mat3::Zero()); }
 
+  // Bytes a particle takes in a phase's scratch beyond its fields (for the memory estimate).
+  void add_scratch_bytes(double bytes) { scratch_bytes_ += bytes; }
+  double scratch_bytes() const { return scratch_bytes_; }
+
   const std::map<std::string, std::vector<double>>& scalars() const { return scalars_; }
   const std::map<std::string, std::vector<Vec<D>>>& vectors() const { return vectors_; }
   const std::map<std::string, std::vector<Mat3>>& tensors() const { return tensors_; }
@@ -174,6 +178,7 @@ class ParticleSet {
   std::map<std::string, std::vector<Vec<D>>> vectors_;
   std::map<std::string, std::vector<Mat3>> tensors_;
   std::vector<std::uint64_t> scratch_;  // one word per particle, reused by every reorder
+  double scratch_bytes_ = 0.0;
   std::int64_t next_id_ = 0;
 };
 

@@ -57,6 +57,11 @@ class Simulation {
     world.dt = next_dt();
   }
 
+  // After a restart: the restored state's rates again (the same as those it was saved with),
+  // so that what a component keeps of its last rate evaluation (the soil's forces by kind, for
+  // its energy record) is there for the first step.
+  void resume() { evaluate_rates(); }
+
   // The step's stages in run order, built from the components' declarations on first use.
   const Schedule<D>& schedule() {
     if (!schedule_) {

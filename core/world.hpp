@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/energy.hpp"
 #include "core/kernel.hpp"
 #include "core/neighbours.hpp"
 #include "core/particle_changes.hpp"
@@ -32,6 +33,12 @@ struct World {
   bool placed = true;  // false while a case is only checked: its layers stay empty
   double t = 0.0, dt = 0.0;
   std::size_t step = 0;
+  std::vector<EnergyRecord> energy;  // by layer, where a phase keeps one (energy_of)
+
+  EnergyRecord& energy_of(std::size_t layer) {
+    if (energy.size() <= layer) energy.resize(layer + 1);
+    return energy[layer];
+  }
 
   std::size_t add_layer(const std::string& name, bool moves) {
     for (const auto& l : layers)

@@ -23,6 +23,7 @@ add_dependencies(test_outputs geosph geosph-bench)
 target_link_libraries(test_outputs PRIVATE ${VTK_LIBRARIES})  # reads a frame back
 geosph_test(test_walls unit)
 geosph_test(test_soil_walls unit)
+geosph_test(test_energy unit)
 geosph_test(test_surface_traction unit)
 geosph_test(test_reservoir unit)
 geosph_test(test_outflow unit)

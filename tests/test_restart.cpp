@@ -102,13 +102,17 @@ void expect_restart_bit_for_bit(const std::string& rel, const std::vector<std::s
 }
 }  // namespace
 
-// A soil run (column collapse, coarse) continues bit for bit too: stress, its Verlet partner,
-// displacement and the law's plastic strain are all in the checkpoint.
+// A soil run (column collapse, coarse) continues bit for bit too: stress, its previous level,
+// displacement, the law's plastic strain and the energy record are all in the checkpoint (and
+// the forces by kind of the first step's rates come from evaluating them again), with the
+// case's symplectic scheme and with Verlet.
 TEST(Restart, SoilRunContinuesBitForBit) {
-  expect_restart_bit_for_bit("column_collapse/column_collapse.yaml",
-                             {"time.end=0.06", "output.frame_interval=0.02",
-                              "output.checkpoint_interval=0.02", "output.checkpoints_kept=10"},
-                             "particles.dx=0.005", "soil");
+  for (const std::string scheme : {"symplectic", "verlet"})
+    expect_restart_bit_for_bit(
+        "column_collapse/column_collapse.yaml",
+        {"time.end=0.06", "output.frame_interval=0.02", "output.checkpoint_interval=0.02",
+         "output.checkpoints_kept=10", "time.scheme=" + scheme},
+        "particles.dx=0.005", "soil_" + scheme);
 }
 
 // A coupled soil-water run (submerged soil, coarse) continues bit for bit: the water's partial

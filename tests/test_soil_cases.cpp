@@ -79,6 +79,12 @@ TEST(ColumnCollapse, PlateauStaysAndRunOutFallsWithFriction) {
             weak.results.at("relative_runout_mass") - 0.1);
   EXPECT_LT(strong.results.at("relative_runout_deposit"),
             weak.results.at("relative_runout_deposit"));
+  // The energy balance closes within 3 % of the potential-energy drop (issue 11), the plastic
+  // work taking most of it.
+  for (const auto* r : {&weak, &strong}) {
+    EXPECT_LT(std::fabs(r->results.at("energy_residual_fraction")), 0.03);
+    EXPECT_GT(r->results.at("energy_plastic"), 0.5 * r->results.at("energy_potential_drop"));
+  }
   // The first failure line forms steeper than the friction angle, near 45 + phi / 2.
   const double early = weak.report.series.at("failure_angle", 0.1);
   EXPECT_GT(early, 19.8);

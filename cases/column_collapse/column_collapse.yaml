@@ -16,7 +16,10 @@ kernel:
 gravity: [0, -9.81]
 time:
   end: 1.0
-  cfl: 0.2
+  # Symplectic: its energy balance closes within 2 % at CFL 0.3 (Verlet's misses by 7.6 % at 0.2;
+  # docs/VALIDATION.md, "Energy record").
+  scheme: symplectic
+  cfl: 0.3
 domain:
   min: [-0.05, -0.05]
   max: [1.3, 0.6]
@@ -48,7 +51,16 @@ probes:
   - {name: failure_angle, model: failure_line_angle, layer: soil, from: 0.02, to: 0.08}
   - {name: max_displacement, model: displacement, layer: soil}
   - {name: max_plastic_strain, model: field_maximum, layer: soil, field: plastic_strain}
+  # The soil's energy record (J per metre of depth): what the potential-energy drop became.
+  - {name: energy_potential_drop, model: energy, layer: soil, term: potential_drop}
+  - {name: energy_kinetic, model: energy, layer: soil, term: kinetic}
+  - {name: energy_elastic, model: energy, layer: soil, term: elastic}
+  - {name: energy_plastic, model: energy, layer: soil, term: plastic}
+  - {name: energy_viscous, model: energy, layer: soil, term: viscous}
+  - {name: energy_wall, model: energy, layer: soil, term: wall}
+  - {name: energy_residual, model: energy, layer: soil, term: residual}
 results:
   - {name: relative_runout, model: relative_change, probe: runout}
   - {name: relative_runout_mass, model: relative_change, probe: runout_mass}
   - {name: relative_runout_deposit, model: relative_change, probe: runout_deposit}
+  - {name: energy_residual_fraction, model: ratio, of: [energy_residual, energy_potential_drop]}

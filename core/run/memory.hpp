@@ -27,10 +27,11 @@ double field_bytes_per_particle(const ParticleSet<D>& L) {
 }
 
 // A particle's share of a run: its fields twice (the integrator's previous time levels and a
-// step's scratch come near another copy) and the neighbour search's cell arrays.
+// step's scratch come near another copy), the neighbour search's cell arrays and the scratch
+// a phase declares.
 template <int D>
 double run_bytes_per_particle(const ParticleSet<D>& L) {
-  return 2.0 * field_bytes_per_particle(L) + 32.0;
+  return 2.0 * field_bytes_per_particle(L) + 32.0 + L.scratch_bytes();
 }
 
 // What writing a frame of the layer adds while it is written: VTK's copy of every field, its

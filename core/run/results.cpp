@@ -1,5 +1,7 @@
 #include "core/run/results.hpp"
 
+#include <array>
+
 namespace geosph {
 
 namespace {
@@ -12,12 +14,38 @@ std::string probe_name(const Config& c, const std::string& key,
   return p;
 }
 
+// A result's name and the two probes of its key `of`.
+std::array<std::string, 3> two_probes(const Config& c, const std::vector<std::string>& probes) {
+  c.string("model");
+  auto n = c.string("name");
+  const auto of = c.words("of");
+  if (of.size() != 2) c.fail("of", "expected two probe names [a, b]");
+  for (const auto& p : of)
+    if (std::find(probes.begin(), probes.end(), p) == probes.end())
+      c.fail("of", "no probe named '" + p + "'");
+  c.done();
+  return {n, of[0], of[1]};
+}
+
 // Final value of one probe minus the final value of another.
 class Difference final : public Result {
  public:
   Difference(std::string n, std::string a, std::string b) : Result(std::move(n)), a_(a), b_(b) {}
   double evaluate(const ProbeSeries& s) const override {
     return s.t.empty() ? NAN : s.of(a_).back() - s.of(b_).back();
+  }
+
+ private:
+  std::string a_, b_;
+};
+
+// Final value of one probe over the final value of another (an energy residual over the
+// potential-energy drop).
+class Ratio final : public Result {
+ public:
+  Ratio(std::string n, std::string a, std::string b) : Result(std::move(n)), a_(a), b_(b) {}
+  double evaluate(const ProbeSeries& s) const override {
+    return s.t.empty() ? NAN : s.of(a_).back() / s.of(b_).back();
   }
 
  private:
@@ -108,19 +136,19 @@ void register_results(ResultRegistry& r) {
   r.add(
       "difference",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
-        c.string("model");
-        auto n = c.string("name");
-        const auto of = c.words("of");
-        if (of.size() != 2) c.fail("of", "expected two probe names [a, b]");
-        for (const auto& p : of)
-          if (std::find(probes.begin(), probes.end(), p) == probes.end())
-            c.fail("of", "no probe named '" + p + "'");
-        const std::string &a = of[0], &b = of[1];
-        c.done();
+        const auto [n, a, b] = two_probes(c, probes);
         return std::make_unique<Difference>(n, a, b);
       },
       {ParamSpec::words("of", "two probes [a, b]")},
       "final value of probe a minus that of probe b");
+  r.add(
+      "ratio",
+      [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+        const auto [n, a, b] = two_probes(c, probes);
+        return std::make_unique<Ratio>(n, a, b);
+      },
+      {ParamSpec::words("of", "two probes [a, b]")},
+      "final value of probe a over that of probe b (an energy residual over the potential drop)");
   r.add(
       "relative_change",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {

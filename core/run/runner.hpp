@@ -234,8 +234,13 @@ class Runner {
     if (!std::isfinite(next_checkpoint_) && opt_.checkpoint_interval > 0)
       next_checkpoint_ = w.t + opt_.checkpoint_interval;
     if (state.count("runner.frame_times")) frame_times_ = state["runner.frame_times"];
+    for (std::size_t l = 0; l < w.energy.size(); ++l) {
+      const auto it = state.find("energy." + w.layers[l].name());
+      if (w.energy[l].kept && it != state.end()) from_numbers(it->second, w.energy[l]);
+    }
     report_.frames = static_cast<int>(frame_times_.size());
     w.rebuild_neighbours();
+    sim_.resume();
 
     // probes.csv: keep the rows up to the checkpoint, in memory too (for the results).
     std::vector<std::string> kept;
@@ -329,6 +334,8 @@ class Runner {
     state["runner.next_frame"] = {next_frame_};
     state["runner.next_checkpoint"] = {next_checkpoint_};
     state["runner.frame_times"] = frame_times_;
+    for (std::size_t l = 0; l < w.energy.size(); ++l)
+      if (w.energy[l].kept) state["energy." + w.layers[l].name()] = to_numbers(w.energy[l]);
     const fs::path dir = fs::path(opt_.out_dir) / "checkpoints";
     fs::create_directories(dir);
     char name[64];

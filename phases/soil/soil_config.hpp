@@ -61,6 +61,8 @@ std::unique_ptr<SoilPhase<D>> make_soil_phase(const Config& c, World<D>& w, std:
   init.done();
   auto phase = std::make_unique<SoilPhase<D>>(layer, std::move(law), p, setup);
   phase->declare_fields(w.layers[layer]);
+  w.energy_of(layer).kept = true;
+  w.layers[layer].add_scratch_bytes(sizeof(SoilPairForces<D>));
   return phase;
 }
 

@@ -48,6 +48,13 @@ struct SoilSetup {
   double pore_fluid_density = 1000.0;  // of the water that buoys it (a coupling sets it)
 };
 
+// A particle's acceleration by the pair forces, all of them and the parts of viscosity between
+// soil particles, artificial stress and wall particles (the rest is the soil's own stress).
+template <int D>
+struct SoilPairForces {
+  Vec<D> pairs, viscous, artificial, wall;
+};
+
 template <int D>
 class SoilPhase final : public Phase<D>, public SolidLayer {
  public:
@@ -204,6 +211,21 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     });
   }
 
+  // Elastic energy per unit volume: s:s / 4G + (tr sigma)^2 / 18K, s:s = sigma:sigma - tr^2 / 3.
+  static double elastic_density(const Mat3& sigma, double shear, double bulk) {
+    const double tr = sigma.trace(), ss = (sigma.array() * sigma.array()).sum() - tr * tr / 3.0;
+    return ss / (4.0 * shear) + tr * tr / (18.0 * bulk);
+  }
+
+  double elastic_energy(const ParticleSet<D>& L) const {
+    const auto& sigma = L.tensor("stress");
+    double e = 0.0;
+    const double g = law_->shear_modulus(), k = law_->bulk_modulus();
+    for (std::size_t i = 0; i < L.owned(); ++i)
+      e += L.m[i] / L.rho[i] * elastic_density(sigma[i], g, k);
+    return e;
+  }
+
   // The stress leaps like the density, in the scheme's sequence (a forward-Euler stress beside
   // Verlet velocities grows an oscillation); state variables only grow (plastic strain): a
   // forward step is enough.
@@ -229,11 +251,27 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     });
   }
 
+  void implicit_velocity(World<D>&, const VelocityUpdate<D>& up) override {
+    velocity_step_ = up.step;
+  }
+
   void before_step(World<D>& w) override {
     shift_displacement(w.layers[layer_], -1.0);
   }
   void after_step(World<D>& w) override {
-    shift_displacement(w.layers[layer_], 1.0);
+    auto& L = w.layers[layer_];
+    shift_displacement(L, 1.0);
+    record_energy(w.energy_of(layer_), w, L, w.dt);
+  }
+
+  void start(World<D>& w) override {
+    const auto& L = w.layers[layer_];
+    EnergyRecord& e = w.energy_of(layer_);
+    e = EnergyRecord{};
+    e.kept = true;
+    e.elastic = e.elastic_start = elastic_energy(L);
+    e.kinetic_start = kinetic_energy(L);
+    e.potential_start = potential_energy(L, w.gravity);
   }
 
   double max_dt(const World<D>& w) const override {
@@ -253,6 +291,47 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     const long n = static_cast<long>(L.owned());
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) u[i] += sign * L.x[i];
+  }
+
+  // One step's work (in fixed chunks: the record does not depend on the thread count). The forces
+  // of its last rate evaluation (a scheme's midpoint) act at the velocity vbar = v - s a / 2 of the
+  // update v = base + s a, so that dt m vbar . a is the step's share of the kinetic energy's change
+  // (Verlet's leap over two steps included). The plastic work is what the step's strain increment
+  // dt d put in at the step's mean stress that the elastic energy did not store, particle by
+  // particle at its volume now: V (dt (sigma_n + sigma_n+1) / 2 : d - (E_n+1 - E_n)), the return
+  // to the yield surface and the tension cut-off included (zero for an elastic law but for
+  // rounding); sigma_n is the stress's previous level, which every scheme leaves at the step's
+  // start value. (The elastic energy's change with the particle's volume, second order in the
+  // strain, is left to the residual.)
+  void record_energy(EnergyRecord& e, const World<D>& w, const ParticleSet<D>& L, double dt) {
+    // A world restored without its rates evaluated again (Simulation::resume) has none to use.
+    if (forces_.size() != L.owned() || velocity_gradient_.size() != L.owned()) return;
+    const auto& sigma = L.tensor("stress");
+    const auto& sigma_start = L.tensor(previous_name("stress"));
+    const double shear = law_->shear_modulus(), bulk = law_->bulk_modulus();
+    enum { viscous, artificial, wall, stress, other, elastic, plastic };
+    const auto sum = chunked_sums<7>(L.owned(), [&](std::size_t i, std::array<double, 7>& s) {
+      const Vec<D> mv = L.m[i] * (L.v[i] - 0.5 * velocity_step_ * L.a[i]);
+      const SoilPairForces<D>& f = forces_[i];
+      s[viscous] += mv.dot(f.viscous);
+      s[artificial] += mv.dot(f.artificial);
+      s[wall] += mv.dot(f.wall);
+      s[stress] += mv.dot(f.pairs - f.viscous - f.artificial - f.wall);
+      s[other] += mv.dot(L.a[i] - w.gravity - f.pairs);
+      const double volume = L.m[i] / L.rho[i];
+      const MatD mean = 0.5 * (sigma[i] + sigma_start[i]).template topLeftCorner<D, D>();
+      const double stored = elastic_density(sigma[i], shear, bulk);
+      s[elastic] += volume * stored;
+      s[plastic] += volume * (dt * (mean.array() * velocity_gradient_[i].array()).sum() - stored +
+                              elastic_density(sigma_start[i], shear, bulk));
+    });
+    e.viscous -= dt * sum[viscous];
+    e.wall += dt * sum[wall];
+    e.artificial_stress += dt * sum[artificial];
+    e.stress_work += dt * sum[stress];
+    e.other += dt * sum[other];
+    e.plastic += sum[plastic];
+    e.elastic = sum[elastic];
   }
 
   static std::string rate_name(const std::string& field) {
@@ -336,6 +415,9 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   std::vector<MatD> velocity_gradient_, artificial_stress_;
   std::vector<std::uint8_t> tensile_;  // 1 where the artificial stress is not zero
   std::vector<Batch> batch_;
+  // The pair forces of the last rate evaluation by kind, for the energy record.
+  std::vector<SoilPairForces<D>> forces_;
+  double velocity_step_ = 0.0;  // s of the last velocity update v = base + s a
 };
 
 // The soil rates at one particle: the sums every source kind adds to, and the update.
@@ -346,6 +428,9 @@ struct SoilRates {
     Vec<D> a = Vec<D>::Zero();
     double drho = 0.0;
     MatD grad_v = MatD::Zero();
+    // The parts of a by kind, for the energy record: viscosity between soil particles, the
+    // artificial stress, the wall particles' stress and viscosity (the rest is the soil's stress).
+    Vec<D> a_viscous = Vec<D>::Zero(), a_artificial = Vec<D>::Zero(), a_wall = Vec<D>::Zero();
   };
   ParticleSet<D>& self;
   const std::vector<Mat3>& sigma;
@@ -355,12 +440,14 @@ struct SoilRates {
   const SoilParameters& prm;
   Vec<D> gravity;
   double h, c, w_dx, damping;  // damping: xi sqrt(E / (rho h^2)), 0 when off
+  SoilPairForces<D>* forces;   // per particle, for the energy record
 
   Acc initialize(std::size_t) const { return {}; }
   void update(std::size_t i, const Acc& acc) const {
     self.a[i] += acc.a + gravity - damping * self.v[i];
     self.drho[i] += acc.drho;
     velocity_gradient[i] = acc.grad_v;
+    forces[i] = {acc.a, acc.a_viscous, acc.a_artificial, acc.a_wall};
   }
 };
 
@@ -402,16 +489,22 @@ struct SoilPairs {
     MatD stress_term =
         r->sigma[i].template topLeftCorner<D, D>() / (rho_i * rho_i) + stress_j / (rho_j * rho_j);
     const double vx = vij.dot(pr.xij);
+    double viscous = 0.0;
     if (vx < 0.0) {
-      stress_term -=
-          MatD::Identity() * (monaghan_rho_pi(vx, pr.r, r->h, r->c, r->prm.alpha, r->prm.beta) /
-                              (0.5 * (rho_i + rho_j)));
+      viscous = monaghan_rho_pi(vx, pr.r, r->h, r->c, r->prm.alpha, r->prm.beta) /
+                (0.5 * (rho_i + rho_j));
+      stress_term -= MatD::Identity() * viscous;
+      if constexpr (Kind == SoilSource::soil) acc.a_viscous -= (mj * viscous) * pr.grad_w;
     }
     if constexpr (Kind == SoilSource::soil) {
       if (r->art && (r->tensile[i] | r->tensile[j])) {
         const double f = std::pow(pr.w / r->w_dx, r->prm.artificial_stress_exponent);
-        stress_term += f * ((*r->art)[i] + (*r->art)[j]);
+        const MatD art = f * ((*r->art)[i] + (*r->art)[j]);
+        stress_term += art;
+        acc.a_artificial += mj * art * pr.grad_w;
       }
+    } else {
+      acc.a_wall += mj * (stress_j / (rho_j * rho_j) - MatD::Identity() * viscous) * pr.grad_w;
     }
     acc.a += mj * stress_term * pr.grad_w;
   }
@@ -443,6 +536,7 @@ void SoilPhase<D>::rates(World<D>& w) {
                              ? p_.damping * std::sqrt(p_.young_modulus / (p_.density * h * h))
                              : 0.0;
   velocity_gradient_.resize(L.owned());
+  forces_.resize(L.owned());
   const SoilRates<D> dest{L,
                           L.tensor("stress"),
                           velocity_gradient_,
@@ -453,7 +547,8 @@ void SoilPhase<D>::rates(World<D>& w) {
                           h,
                           c,
                           kernel_w<D>(w.kernel, w.dx),
-                          damping};
+                          damping,
+                          forces_.data()};
   using Soil = SoilPairs<D, SoilSource::soil>;
   using NoSlip = SoilPairs<D, SoilSource::no_slip_wall>;
   using FreeSlip = SoilPairs<D, SoilSource::free_slip_wall>;

@@ -1,3 +1,4 @@
+#include "core/run/probes/energy.hpp"
 #include "core/run/probes/probes.hpp"
 #include "core/run/probes/runout.hpp"
 
@@ -312,6 +313,25 @@ void register_probes(ProbeRegistry<D>& r) {
           {{"target", "Pa", NAN, -1e300, 1e300, "the total vertical stress expected (-q)"}}),
       "normalised L2 error of a porous layer's total vertical stress sigma'_v - p_w against a "
       "target");
+  r.add(
+      "energy",
+      [](const Config& c, const World<D>& w) -> Ptr {
+        const auto layer = probe_layer(c, w);
+        if (layer >= w.energy.size() || !w.energy[layer].kept)
+          c.fail("layer",
+                 "layer '" + c.string("layer") + "' keeps no energy record (a soil layer does)");
+        const std::string term = c.choice("term", "residual", energy_terms());
+        return std::make_unique<EnergyProbe<D>>(c.string("name"), layer, term);
+      },
+      {ParamSpec::choice("term", energy_terms(), "residual",
+                         "kinetic, potential_drop (since the start), elastic (stored now); "
+                         "dissipated so far: plastic, viscous; work done on the layer: wall, "
+                         "artificial_stress, other (damping, explicit coupling); stress_work (of "
+                         "its own stress's pair "
+                         "forces); residual (of the balance)")},
+      "a term of a layer's energy record in J (per metre of depth in 2D): the balance kinetic + "
+      "potential + elastic + dissipated - work done on it keeps its start value but for the "
+      "residual");
 }
 
 template void register_probes<2>(ProbeRegistry<2>&);

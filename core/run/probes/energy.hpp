@@ -1,0 +1,26 @@
+// One term of a layer's energy record (core/energy.hpp): kinetic, potential drop, stored,
+// dissipated, work done on it, or the balance's residual.
+#pragma once
+
+#include "core/energy.hpp"
+#include "core/run/probes/probe.hpp"
+
+namespace geosph {
+
+template <int D>
+class EnergyProbe final : public Probe<D> {
+ public:
+  EnergyProbe(std::string name, std::size_t layer, std::string term)
+      : Probe<D>(std::move(name)), layer_(layer), term_(std::move(term)) {}
+  double sample(const World<D>& w) const override {
+    static const EnergyRecord none;
+    const EnergyRecord& r = layer_ < w.energy.size() ? w.energy[layer_] : none;
+    return energy_term(r, w.layers[layer_], w.gravity, term_);
+  }
+
+ private:
+  std::size_t layer_;
+  std::string term_;
+};
+
+}  // namespace geosph
