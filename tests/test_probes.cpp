@@ -7,6 +7,7 @@
 
 #include "core/run/probes/probes.hpp"
 #include "core/run/probes/runout.hpp"
+#include "core/run/probes/stress_free.hpp"
 
 using namespace geosph;
 
@@ -165,4 +166,46 @@ TEST(Probes, SurfaceHeightAtEveryPositionAcrossAColumn) {
   EXPECT_NEAR(band.sample(step), 0.5, 0.02 * w.dx);
   const SurfaceHeightProbe<2> nothing("none", l, Vec<1>(2.0), 0.0, w.dx);
   EXPECT_TRUE(std::isnan(nothing.sample(w)));
+}
+
+// A 20 x 20 soil lattice (dx = 0.01) framed by 5 rows of wall particles (on top too, when `lid`):
+// its right half has moved 0.02 m; row 10 and the top row carry no stress, the rest -1 kPa.
+World<2> framed_soil(bool lid) {
+  World<2> w;
+  w.dx = 0.01;
+  w.kernel = CubicSpline<2>(1.3 * w.dx);
+  const auto soil = w.add_layer("soil", true), wall = w.add_layer("wall", false);
+  w.layers[soil].add_tensor("stress");
+  w.layers[soil].add_vector("displacement");
+  for (int j = 0; j < 30; ++j)
+    for (int i = 0; i < 30; ++i) {
+      const Vec<2> x(0.005 + 0.01 * i, 0.005 + 0.01 * j);
+      const bool inside = i >= 5 && i < 25 && j >= 5 && j < 25;
+      if (!inside) {
+        if (lid || j < 25) w.layers[wall].push_back(x, Vec<2>::Zero(), 1e-4, 1.0);
+        continue;
+      }
+      auto& L = w.layers[soil];
+      L.push_back(x, Vec<2>::Zero(), 1e-4, 1.0);
+      L.vector("displacement").back() = i >= 15 ? Vec<2>(0.02, 0.0) : Vec<2>::Zero();
+      L.tensor("stress").back() =
+          (j == 10 || j == 24) ? Mat3::Zero() : Mat3(-1e3 * Mat3::Identity());
+    }
+  w.rebuild_neighbours();
+  return w;
+}
+
+TEST(Probes, StressFreeShareOfTheMovedInteriorSoil) {
+  // Enclosed: all 200 moved particles are interior, 20 of them stress-free (rows 10 and 24).
+  const auto enclosed = framed_soil(true);
+  StressFreeFractionProbe<2> p("free", 0, enclosed.dx, 0.9, 1e-3);
+  EXPECT_NEAR(p.sample(enclosed), 20.0 / 200.0, 1e-12);
+  // With a free top the top row is not interior (the second may not be): only row 10 counts.
+  const auto open = framed_soil(false);
+  const double f = p.sample(open);
+  EXPECT_GE(f, 10.0 / 190.0 - 1e-12);
+  EXPECT_LE(f, 10.0 / 180.0 + 1e-12);
+  // Nothing moved further than 0.05 m: nothing counted.
+  StressFreeFractionProbe<2> far("free", 0, 0.05, 0.9, 1e-3);
+  EXPECT_EQ(far.sample(enclosed), 0.0);
 }

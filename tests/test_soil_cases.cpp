@@ -104,6 +104,11 @@ TEST(ColumnCollapse, DISABLED_RunOutInScalingBandAndFailureLineAtMohrCoulombAngl
     EXPECT_LE(r.results.at(d), 1.8 * 0.5) << d;
   }
   EXPECT_NEAR(r.results.at("failure_angle"), 45.0 + 19.8 / 2.0, 5.0);
+  // Issue 11: with psi = 0 the volume kept within 0.5 %, and fewer than 2 % of the moved interior
+  // particles at zero stress while the soil flows.
+  EXPECT_LT(std::fabs(r.results.at("volume_change")), 0.005);
+  for (double t = 0.1; t <= 0.6; t += 0.05)
+    EXPECT_LT(r.report.series.at("stress_free_fraction", t), 0.02) << "t = " << t;
 }
 
 // Griffiths & Lane (1999) example 1 by strength reduction, coarse (H / dx = 10): the factor of

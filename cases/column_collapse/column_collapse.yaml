@@ -51,6 +51,10 @@ probes:
   - {name: failure_angle, model: failure_line_angle, layer: soil, from: 0.02, to: 0.08}
   - {name: max_displacement, model: displacement, layer: soil}
   - {name: max_plastic_strain, model: field_maximum, layer: soil, field: plastic_strain}
+  # Spurious dilation (issue 11): with psi = 0 the soil should keep its volume, and the moved
+  # soil inside the flow should not be tension-cracked to zero stress.
+  - {name: volume, model: volume, layer: soil}
+  - {name: stress_free_fraction, model: stress_free_fraction, layer: soil}
   # The soil's energy record (J per metre of depth): what the potential-energy drop became.
   - {name: energy_potential_drop, model: energy, layer: soil, term: potential_drop}
   - {name: energy_kinetic, model: energy, layer: soil, term: kinetic}
@@ -63,4 +67,5 @@ results:
   - {name: relative_runout, model: relative_change, probe: runout}
   - {name: relative_runout_mass, model: relative_change, probe: runout_mass}
   - {name: relative_runout_deposit, model: relative_change, probe: runout_deposit}
+  - {name: volume_change, model: relative_change, probe: volume}
   - {name: energy_residual_fraction, model: ratio, of: [energy_residual, energy_potential_drop]}

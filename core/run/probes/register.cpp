@@ -1,6 +1,7 @@
 #include "core/run/probes/energy.hpp"
 #include "core/run/probes/probes.hpp"
 #include "core/run/probes/runout.hpp"
+#include "core/run/probes/stress_free.hpp"
 
 namespace geosph {
 
@@ -313,6 +314,25 @@ void register_probes(ProbeRegistry<D>& r) {
           {{"target", "Pa", NAN, -1e300, 1e300, "the total vertical stress expected (-q)"}}),
       "normalised L2 error of a porous layer's total vertical stress sigma'_v - p_w against a "
       "target");
+  r.add(
+      "stress_free_fraction",
+      [](const Config& c, const World<D>& w) -> Ptr {
+        const auto layer = probe_layer(c, w);
+        const auto& L = w.layers[layer];
+        if (!L.has_tensor("stress") || !L.has_vector("displacement"))
+          c.fail("layer",
+                 "layer '" + c.string("layer") + "' carries no stress (a soil layer does)");
+        const double moved = c.number("moved", w.dx, Range::non_negative());
+        const double interior = c.number("interior", 0.9, Range::closed(0.0, 2.0));
+        const double threshold = c.number("threshold", 1e-3, Range::non_negative());
+        return std::make_unique<StressFreeFractionProbe<D>>(c.string("name"), layer, moved,
+                                                            interior, threshold);
+      },
+      {{"moved", "m", NAN, 0.0, 1e300, "counted once displaced more than this", false, "dx"},
+       {"interior", "-", 0.9, 0.0, 2.0,
+        "counted where the kernel sum of all layers' particle volumes is at least this"},
+       {"threshold", "Pa", 1e-3, 0.0, 1e300, "no stress: a Frobenius norm at most this"}},
+      "share of a soil layer's moved interior particles that carry no stress (tension-cracked)");
   r.add(
       "energy",
       [](const Config& c, const World<D>& w) -> Ptr {

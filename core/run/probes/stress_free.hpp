@@ -1,0 +1,57 @@
+// The share of a soil layer's moved interior particles that carry no stress (tension-cracked to
+// the apex of the yield cone): moved, displaced more than a distance; interior, the kernel sum of
+// every layer's particle volumes at the particle at least a fraction of a full support's.
+#pragma once
+
+#include <cmath>
+#include <variant>
+
+#include "core/run/probes/probe.hpp"
+
+namespace geosph {
+
+template <int D>
+class StressFreeFractionProbe final : public Probe<D> {
+ public:
+  StressFreeFractionProbe(std::string name, std::size_t layer, double moved, double interior,
+                          double threshold)
+      : Probe<D>(std::move(name)),
+        layer_(layer),
+        moved_(moved),
+        interior_(interior),
+        threshold_(threshold) {}
+
+  double sample(const World<D>& w) const override {
+    const auto& L = w.layers[layer_];
+    const auto& sigma = L.tensor("stress");
+    const auto& u = L.vector("displacement");
+    std::size_t counted = 0, free = 0;
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      if (u[i].norm() <= moved_ || volume_sum(w, L.x[i]) < interior_) continue;
+      ++counted;
+      if (sigma[i].norm() <= threshold_) ++free;
+    }
+    return counted ? static_cast<double>(free) / static_cast<double>(counted) : 0.0;
+  }
+
+ private:
+  double volume_sum(const World<D>& w, const Vec<D>& at) const {
+    double sum = 0.0;
+    std::visit(
+        [&](const auto& k) {
+          for (std::size_t l = 0; l < w.layers.size(); ++l) {
+            const auto& S = w.layers[l];
+            w.neighbours.visit(at, l, S.x, [&](std::uint32_t j, const Vec<D>&, double r2) {
+              sum += k.w(std::sqrt(r2)) * S.m[j] / S.rho[j];
+            });
+          }
+        },
+        w.kernel);
+    return sum;
+  }
+
+  std::size_t layer_;
+  double moved_, interior_, threshold_;
+};
+
+}  // namespace geosph
