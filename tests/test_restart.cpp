@@ -105,14 +105,28 @@ void expect_restart_bit_for_bit(const std::string& rel, const std::vector<std::s
 // A soil run (column collapse, coarse) continues bit for bit too: stress, its previous level,
 // displacement, the law's plastic strain and the energy record are all in the checkpoint (and
 // the forces by kind of the first step's rates come from evaluating them again), with the
-// case's symplectic scheme and with Verlet.
+// case's symplectic scheme and with Verlet (not under AddressSanitizer, to keep CI's time: the
+// restart code is the same).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
 TEST(Restart, SoilRunContinuesBitForBit) {
-  for (const std::string scheme : {"symplectic", "verlet"})
+  for (const std::string scheme : {"symplectic", "verlet"}) {
+    if (kSanitized && scheme == "verlet") continue;
     expect_restart_bit_for_bit(
         "column_collapse/column_collapse.yaml",
         {"time.end=0.06", "output.frame_interval=0.02", "output.checkpoint_interval=0.02",
          "output.checkpoints_kept=10", "time.scheme=" + scheme},
         "particles.dx=0.005", "soil_" + scheme);
+  }
 }
 
 // A coupled soil-water run (submerged soil, coarse) continues bit for bit: the water's partial
