@@ -67,15 +67,14 @@ TEST(ShippedCases, AllValidateWithoutPlacingTheirParticles) {
     if (entry.path().extension() != ".yaml") continue;
     const Config root = Config::load_file(entry.path().string(), {});
     if (root.has("strength_reduction")) check_strength_reduction(root);  // reads its keys
-    if (case_dimension(root) == 2) {
-      const auto cs = build_case<2>(root, builtin_registries<2>(), BuildOptions{false});
+    auto unplaced = [&](const auto& cs) {
       EXPECT_EQ(cs->sim.world.particle_count(), 0u) << entry.path();
       EXPECT_GT(cs->planned_particles, 0.0) << entry.path();
-    } else {
-      const auto cs = build_case<3>(root, builtin_registries<3>(), BuildOptions{false});
-      EXPECT_EQ(cs->sim.world.particle_count(), 0u) << entry.path();
-      EXPECT_GT(cs->planned_particles, 0.0) << entry.path();
-    }
+    };
+    if (case_dimension(root) == 2)
+      unplaced(build_case<2>(root, builtin_registries<2>(), BuildOptions{false}));
+    else
+      unplaced(build_case<3>(root, builtin_registries<3>(), BuildOptions{false}));
   }
 }
 

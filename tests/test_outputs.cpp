@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "apps/case/run_case.hpp"
+#include "tests/output_files.hpp"
 
 using namespace geosph;
 namespace fs = std::filesystem;
@@ -289,13 +290,8 @@ TEST(CommandLine, BenchPrintsOneLinePerThreadCount) {
 // The memory a case is admitted by bounds what its run takes, and not by much: the growth of
 // the process's peak over a short run with frames, checkpoints and the .h5 (131,018 particles).
 TEST(Outputs, MemoryEstimateBoundsTheRunsPeak) {
-#if defined(__SANITIZE_ADDRESS__)
-  GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine are not the run's";
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-  GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine are not the run's";
-#endif
-#endif
+  if (testing_support::kUnderAddressSanitizer)
+    GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine are not the run's";
   rusage before{};
   getrusage(RUSAGE_SELF, &before);
   CaseRequest rq;

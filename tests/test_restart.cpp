@@ -107,20 +107,9 @@ void expect_restart_bit_for_bit(const std::string& rel, const std::vector<std::s
 // the forces by kind of the first step's rates come from evaluating them again), with the
 // case's symplectic scheme and with Verlet (not under AddressSanitizer, to keep CI's time: the
 // restart code is the same).
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
 TEST(Restart, SoilRunContinuesBitForBit) {
   for (const std::string scheme : {"symplectic", "verlet"}) {
-    if (kSanitized && scheme == "verlet") continue;
+    if (testing_support::kUnderAddressSanitizer && scheme == "verlet") continue;
     expect_restart_bit_for_bit(
         "column_collapse/column_collapse.yaml",
         {"time.end=0.06", "output.frame_interval=0.02", "output.checkpoint_interval=0.02",

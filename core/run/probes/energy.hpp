@@ -13,9 +13,8 @@ class EnergyProbe final : public Probe<D> {
   EnergyProbe(std::string name, std::size_t layer, std::string term)
       : Probe<D>(std::move(name)), layer_(layer), term_(std::move(term)) {}
   double sample(const World<D>& w) const override {
-    static const EnergyRecord none;
-    const EnergyRecord& r = layer_ < w.energy.size() ? w.energy[layer_] : none;
-    return energy_term(r, w.layers[layer_], w.gravity, term_);
+    // The registry admits only a layer that keeps a record.
+    return energy_term(w.energy[layer_], w.layers[layer_], w.gravity, term_);
   }
 
  private:

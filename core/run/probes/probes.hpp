@@ -105,22 +105,25 @@ class PressureProbe final : public Probe<D> {
 // layer whose volumes tile its space, below 1 where the particles are denser than their volumes
 // say (a density carried off by diffusion, not by motion), about 1/2 at a free surface.
 template <int D>
+double kernel_volume_sum(const World<D>& w, std::size_t layer, const Vec<D>& at) {
+  const auto& L = w.layers[layer];
+  double sum = 0.0;
+  std::visit(
+      [&](const auto& k) {
+        w.neighbours.visit(at, layer, L.x, [&](std::uint32_t j, const Vec<D>&, double r2) {
+          sum += k.w(std::sqrt(r2)) * L.m[j] / L.rho[j];
+        });
+      },
+      w.kernel);
+  return sum;
+}
+
+template <int D>
 class KernelSumProbe final : public Probe<D> {
  public:
   KernelSumProbe(std::string name, std::size_t layer, Vec<D> at)
       : Probe<D>(std::move(name)), layer_(layer), at_(at) {}
-  double sample(const World<D>& w) const override {
-    const auto& L = w.layers[layer_];
-    double sum = 0.0;
-    std::visit(
-        [&](const auto& k) {
-          w.neighbours.visit(at_, layer_, L.x, [&](std::uint32_t j, const Vec<D>&, double r2) {
-            sum += k.w(std::sqrt(r2)) * L.m[j] / L.rho[j];
-          });
-        },
-        w.kernel);
-    return sum;
-  }
+  double sample(const World<D>& w) const override { return kernel_volume_sum(w, layer_, at_); }
 
  private:
   std::size_t layer_;

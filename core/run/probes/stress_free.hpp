@@ -3,10 +3,7 @@
 // every layer's particle volumes at the particle at least a fraction of a full support's.
 #pragma once
 
-#include <cmath>
-#include <variant>
-
-#include "core/run/probes/probe.hpp"
+#include "core/run/probes/probes.hpp"
 
 namespace geosph {
 
@@ -35,18 +32,9 @@ class StressFreeFractionProbe final : public Probe<D> {
   }
 
  private:
-  double volume_sum(const World<D>& w, const Vec<D>& at) const {
+  static double volume_sum(const World<D>& w, const Vec<D>& at) {
     double sum = 0.0;
-    std::visit(
-        [&](const auto& k) {
-          for (std::size_t l = 0; l < w.layers.size(); ++l) {
-            const auto& S = w.layers[l];
-            w.neighbours.visit(at, l, S.x, [&](std::uint32_t j, const Vec<D>&, double r2) {
-              sum += k.w(std::sqrt(r2)) * S.m[j] / S.rho[j];
-            });
-          }
-        },
-        w.kernel);
+    for (std::size_t l = 0; l < w.layers.size(); ++l) sum += kernel_volume_sum(w, l, at);
     return sum;
   }
 
