@@ -6,6 +6,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Static libraries link nothing: compile them side by side instead of one after the other.
+set(CMAKE_OPTIMIZE_DEPENDENCIES ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -39,6 +41,33 @@ if(GEOSPH_FUZZ)
 endif()
 if(GEOSPH_NATIVE)
   target_compile_options(geosph_warnings INTERFACE -march=native)
+endif()
+
+# Precompiled headers: the standard library, Eigen and yaml-cpp are parsed once a build, not once
+# a translation unit (about 2.6 s of each unit's 3.6 s floor at -O2). The tests add GoogleTest.
+option(GEOSPH_PCH "Precompile the standard library, Eigen, yaml-cpp and GoogleTest headers" ON)
+set(GEOSPH_PCH_HEADERS <algorithm> <array> <cmath> <cstdio> <filesystem> <fstream> <functional>
+  <map> <memory> <numbers> <optional> <set> <sstream> <stdexcept> <string> <utility> <variant>
+  <vector> <Eigen/Core> <Eigen/LU> <yaml-cpp/yaml.h>)
+# One precompiled header target for each set of headers; every target of the same flags reuses it.
+function(geosph_pch_target name)
+  if(NOT EXISTS ${PROJECT_BINARY_DIR}/${name}.cpp)
+    file(WRITE ${PROJECT_BINARY_DIR}/${name}.cpp "")
+  endif()
+  add_library(${name} OBJECT ${PROJECT_BINARY_DIR}/${name}.cpp)
+  target_link_libraries(${name} PRIVATE Eigen3::Eigen yaml-cpp geosph_warnings ${ARGN})
+  if(GEOSPH_OPENMP)
+    target_link_libraries(${name} PRIVATE OpenMP::OpenMP_CXX)
+  endif()
+endfunction()
+function(geosph_precompiled target pch)
+  if(GEOSPH_PCH)
+    target_precompile_headers(${target} REUSE_FROM ${pch})
+  endif()
+endfunction()
+if(GEOSPH_PCH)
+  geosph_pch_target(geosph_pch)
+  target_precompile_headers(geosph_pch PRIVATE ${GEOSPH_PCH_HEADERS})
 endif()
 
 # core: dimension-generic foundations; knows no phase.
@@ -122,3 +151,10 @@ if(GEOSPH_FUZZ)
                    ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus)
   set_tests_properties(fuzz_case_loader PROPERTIES LABELS fuzz TIMEOUT 900)
 endif()
+
+foreach(target geosph_core geosph_io geosph_constitutive geosph_phases geosph_boundaries
+               geosph_loader geosph_case geosph geosph-bench geosph-micro fuzz_case_loader)
+  if(TARGET ${target})
+    geosph_precompiled(${target} geosph_pch)
+  endif()
+endforeach()

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/case/case_builder.hpp"
 #include "apps/case/run_case.hpp"
 
 namespace geosph::testing_support {
@@ -24,6 +25,13 @@ inline CaseOutcome run_shipped_case(const std::string& rel, std::vector<std::str
   rq.quiet = true;
   rq.overwrite = true;  // the folder of an earlier test run
   return run_case(rq);
+}
+
+// A case from the text of its file (named `file` in messages), built and initialised.
+inline std::unique_ptr<Case<2>> build_from_text(const std::string& text, const std::string& file) {
+  auto cs = build_case<2>(Config::load_string(text, file), builtin_registries<2>());
+  cs->sim.initialize();
+  return cs;
 }
 
 inline double mean(const std::vector<double>& v) {

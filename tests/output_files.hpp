@@ -42,6 +42,10 @@ inline std::string without_run_id(std::string text) {
   return text;
 }
 
+// The shipped sheet-pile case, the run the restart, fault and output tests interrupt.
+inline const std::string sheet_pile =
+    std::string(GEOSPH_SOURCE_DIR) + "/cases/sheet_pile/sheet_pile.yaml";
+
 // The checkpoints in a run's folder, oldest first.
 inline std::vector<std::filesystem::path> checkpoints_in(const std::filesystem::path& out) {
   std::vector<std::filesystem::path> all;

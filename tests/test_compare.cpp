@@ -8,17 +8,13 @@
 
 #include "apps/compare/compare.hpp"
 #include "core/config.hpp"
+#include "tests/output_files.hpp"
 
 using namespace geosph;
 namespace fs = std::filesystem;
+using testing_support::read_text;
 
 namespace {
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 CompareRequest request(const std::string& tag) {
   CompareRequest rq;
   rq.file = std::string(GEOSPH_SOURCE_DIR) + "/cases/narrow_leg/narrow_leg.yaml";
@@ -51,20 +47,21 @@ TEST(Compare, RunsEveryVariantAndTabulatesResultsAndCost) {
   ASSERT_EQ(out.variants.size(), 2u);
   EXPECT_EQ(out.varied, (std::vector<std::string>{"walls.0.refinement"}));
   for (const auto& v : out.variants) {
-    EXPECT_EQ(v.exit_code, 0) << read(fs::path(out.out_dir) / (v.folder + ".log"));
+    EXPECT_EQ(v.exit_code, 0) << read_text(fs::path(out.out_dir) / (v.folder + ".log"));
     EXPECT_GT(v.numbers.at("particle_steps_per_second"), 0.0);
     EXPECT_GT(v.numbers.at("wall_seconds_per_simulated_second"), 0.0);
     EXPECT_GT(v.numbers.at("results.p_bottom"), 0.0);
   }
   // The refined wall has more particles: the variants really differ.
   EXPECT_GT(out.variants[1].numbers.at("particles"), out.variants[0].numbers.at("particles"));
-  const std::string csv = read(fs::path(out.out_dir) / "compare.csv");
+  const std::string csv = read_text(fs::path(out.out_dir) / "compare.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "variant,walls.0.refinement,status,particles,steps,wall_seconds,"
             "particle_steps_per_second,wall_seconds_per_simulated_second,p_bottom");
   EXPECT_NE(csv.find("variant_02,2,ok,"), std::string::npos) << csv;
-  EXPECT_NE(read(fs::path(out.out_dir) / "compare.md").find("time.end=0.05"), std::string::npos);
-  const std::string probes = read(fs::path(out.out_dir) / "compare_probes.csv");
+  EXPECT_NE(read_text(fs::path(out.out_dir) / "compare.md").find("time.end=0.05"),
+            std::string::npos);
+  const std::string probes = read_text(fs::path(out.out_dir) / "compare_probes.csv");
   EXPECT_EQ(probes.substr(0, probes.find('\n')), "variant,t,level");
   EXPECT_NE(probes.find("variant_01,"), std::string::npos);
   EXPECT_NE(probes.find("variant_02,"), std::string::npos);

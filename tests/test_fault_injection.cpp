@@ -19,17 +19,13 @@ using namespace geosph;
 using testing_support::expect_same_state;
 using testing_support::without_run_id;
 namespace fs = std::filesystem;
+using testing_support::checkpoints_in;
+using testing_support::read_text;
+using testing_support::sheet_pile;
 
 namespace {
-std::string read(const fs::path& p) {
-  return testing_support::read_text(p);
-}
-std::vector<fs::path> checkpoints(const fs::path& out) {
-  return testing_support::checkpoints_in(out);
-}
 const std::string geosph_binary = GEOSPH_BINARY;
 const std::string shim = FAULT_INJECTION_LIBRARY;
-const std::string sheet_pile = std::string(GEOSPH_SOURCE_DIR) + "/cases/sheet_pile/sheet_pile.yaml";
 const std::string args =
     " --quiet --threads 1 --set particles.dx=0.04 --set time.end=0.4"
     " --set output.frame_interval=0.1 --set output.checkpoint_interval=0.1"
@@ -46,12 +42,12 @@ int geosph(const std::string& env, const std::string& extra, std::string& log,
   const std::string command = env + " " + geosph_binary + " run " + sheet_pile + args + extra +
                               " > " + log_file.string() + " 2>&1";
   const int status = std::system(command.c_str());
-  log = read(log_file);
+  log = read_text(log_file);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 // The particle state a checkpoint holds, every field.
-World<2> load(const fs::path& checkpoint) {
+World<2> state_of(const fs::path& checkpoint) {
   return testing_support::load_checkpoint(checkpoint, sheet_pile, {"particles.dx=0.04"});
 }
 
@@ -83,7 +79,7 @@ TEST_P(FaultInjection, StopsCleanlyAndRestartsBitForBit) {
   const fs::path whole = whole_run(f.name);
   std::string path = f.path;
   if (path == "<checkpoint 2>") {
-    const auto cps = checkpoints(whole);
+    const auto cps = checkpoints_in(whole);
     ASSERT_GE(cps.size(), 3u);
     path = cps[1].filename().string() + ".tmp";
   }
@@ -104,17 +100,17 @@ TEST_P(FaultInjection, StopsCleanlyAndRestartsBitForBit) {
   ASSERT_NE(at, std::string::npos) << log;
   const std::string last = log.substr(at + 28, log.find_first_of("\n;", at + 28) - at - 28);
   ASSERT_TRUE(fs::exists(last)) << last;
-  EXPECT_NO_THROW(load(last)) << last;
+  EXPECT_NO_THROW(state_of(last)) << last;
   // Nothing half-written is left under a final name: partial files are removed or kept aside.
   for (const auto& e : fs::recursive_directory_iterator(out))
     EXPECT_NE(e.path().extension(), ".tmp") << e.path() << " was left behind";
   EXPECT_FALSE(fs::exists(out / "summary.json"));
 
   ASSERT_EQ(geosph("", " --out " + out.string() + " --restart " + last, log, f.name), 0) << log;
-  EXPECT_EQ(read(whole / "probes.csv"), read(out / "probes.csv"));
-  EXPECT_EQ(without_run_id(read(whole / "sheet_pile.pvd")),
-            without_run_id(read(out / "sheet_pile.pvd")));
-  expect_same_state(load(checkpoints(whole).back()), load(checkpoints(out).back()));
+  EXPECT_EQ(read_text(whole / "probes.csv"), read_text(out / "probes.csv"));
+  EXPECT_EQ(without_run_id(read_text(whole / "sheet_pile.pvd")),
+            without_run_id(read_text(out / "sheet_pile.pvd")));
+  expect_same_state(state_of(checkpoints_in(whole).back()), state_of(checkpoints_in(out).back()));
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -20,16 +20,8 @@
 
 using namespace geosph;
 namespace fs = std::filesystem;
-
-namespace {
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-const std::string sheet_pile = std::string(GEOSPH_SOURCE_DIR) + "/cases/sheet_pile/sheet_pile.yaml";
-}  // namespace
+using testing_support::read_text;
+using testing_support::sheet_pile;
 
 TEST(Outputs, RunWritesParaViewHdf5ProbesAndSummary) {
   CaseRequest rq;
@@ -62,12 +54,12 @@ TEST(Outputs, RunWritesParaViewHdf5ProbesAndSummary) {
   }
   EXPECT_EQ(globbed, frames);
   EXPECT_EQ(frames, 9u);  // three layers, frames at 0, 0.1 and 0.2 s
-  const std::string pvd = read(d / "sheet_pile.pvd");
+  const std::string pvd = read_text(d / "sheet_pile.pvd");
   EXPECT_NE(pvd.find("<DataSet timestep=\"0\" part=\"0\" file=\"sheet_pile_water_00000.vtp\"/>"),
             std::string::npos);
-  const std::string csv = read(d / "probes.csv");
+  const std::string csv = read_text(d / "probes.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "t,level_left,level_right,volume,escaped");
-  const std::string summary = read(d / "summary.json");
+  const std::string summary = read_text(d / "summary.json");
   for (const char* key :
        {"\"particles\"", "\"steps\"", "\"wall_seconds\"", "\"particle_steps_per_second\"",
         "\"results\"", "\"level_difference\"", "\"pile_crossings\""})
@@ -84,13 +76,13 @@ TEST(Outputs, RunWritesParaViewHdf5ProbesAndSummary) {
   vtkAbstractArray* frame_run = frame->GetOutput()->GetFieldData()->GetAbstractArray("run_id");
   ASSERT_NE(frame_run, nullptr);
   EXPECT_EQ(frame_run->GetVariantValue(0).ToString(), run_id);
-  EXPECT_NE(read(d / "sheet_pile.h5").find(run_id), std::string::npos);
+  EXPECT_NE(read_text(d / "sheet_pile.h5").find(run_id), std::string::npos);
   for (const auto& e : fs::directory_iterator(d / "checkpoints"))
-    EXPECT_NE(read(e.path()).find(run_id), std::string::npos) << e.path();
+    EXPECT_NE(read_text(e.path()).find(run_id), std::string::npos) << e.path();
   // The memory estimate a case is admitted by, beside the peak the run took.
   EXPECT_NE(summary.find("\"memory_estimate_bytes\""), std::string::npos);
   EXPECT_NE(summary.find("\"peak_memory_bytes\""), std::string::npos);
-  const std::string resolved = read(d / "sheet_pile.resolved.yaml");
+  const std::string resolved = read_text(d / "sheet_pile.resolved.yaml");
   EXPECT_NE(resolved.find("particles.dx: 0.04"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("phases.0.xsph: 0.001"), std::string::npos) << resolved;
   EXPECT_NE(resolved.find("time.sort_interval: 25  # default"), std::string::npos) << resolved;
@@ -140,7 +132,8 @@ TEST(Outputs, ResultsDoNotDependOnTheThreadCount) {
   const auto one = final_state(1), two = final_state(2);
   EXPECT_EQ(one.report.steps, two.report.steps);
   for (const auto& [k, v] : one.results) EXPECT_EQ(v, two.results.at(k)) << k;
-  EXPECT_EQ(read(fs::path(one.out_dir) / "probes.csv"), read(fs::path(two.out_dir) / "probes.csv"));
+  EXPECT_EQ(read_text(fs::path(one.out_dir) / "probes.csv"),
+            read_text(fs::path(two.out_dir) / "probes.csv"));
 }
 
 TEST(CommandLine, ExitCodesAndMessages) {
@@ -151,27 +144,28 @@ TEST(CommandLine, ExitCodesAndMessages) {
     return WEXITSTATUS(rc);
   };
   EXPECT_EQ(run("models"), 0);
-  EXPECT_NE(read(log).find("tait"), std::string::npos);
+  EXPECT_NE(read_text(log).find("tait"), std::string::npos);
   EXPECT_EQ(run("check " + sheet_pile), 0);
   EXPECT_EQ(run("check " + sheet_pile + " --set particles.dx=-1"), 2);
-  EXPECT_NE(read(log).find("--set particles.dx: key 'particles.dx': expected a number > 0"),
+  EXPECT_NE(read_text(log).find("--set particles.dx: key 'particles.dx': expected a number > 0"),
             std::string::npos)
-      << read(log);
+      << read_text(log);
   EXPECT_EQ(run("run"), 2);
   EXPECT_EQ(run("frobnicate"), 2);
   EXPECT_EQ(run("run " + sheet_pile + " --threads zero"), 2);
   EXPECT_EQ(run("run " + sheet_pile + " --threads 1.5"), 2);  // not taken as 1
   EXPECT_EQ(run("run " + sheet_pile + " --threads 10000"), 2);
-  EXPECT_NE(read(log).find("from 1 to 4096, got '10000'"), std::string::npos) << read(log);
+  EXPECT_NE(read_text(log).find("from 1 to 4096, got '10000'"), std::string::npos)
+      << read_text(log);
   EXPECT_EQ(run("check /dev/zero"), 2);  // read to the end of memory before
-  EXPECT_NE(read(log).find("/dev/zero: the case is not a regular file"), std::string::npos);
+  EXPECT_NE(read_text(log).find("/dev/zero: the case is not a regular file"), std::string::npos);
   EXPECT_EQ(run("run /nonexistent.yaml"), 2);
-  EXPECT_NE(read(log).find("/nonexistent.yaml: cannot open the case file"), std::string::npos);
+  EXPECT_NE(read_text(log).find("/nonexistent.yaml: cannot open the case file"), std::string::npos);
   const std::string out = (fs::path(testing::TempDir()) / "geosph_cli_run").string();
   EXPECT_EQ(run("run " + sheet_pile + " --quiet --overwrite --out " + out +
                 " --set particles.dx=0.04 --set time.end=0.05"),
             0);
-  EXPECT_EQ(read(log), "");  // --quiet prints nothing
+  EXPECT_EQ(read_text(log), "");  // --quiet prints nothing
   EXPECT_TRUE(fs::exists(fs::path(out) / "summary.json"));
   // A run that blows up stops with a message naming the particle, and exits 1.
   EXPECT_EQ(
@@ -179,12 +173,12 @@ TEST(CommandLine, ExitCodesAndMessages) {
           " --set particles.dx=0.04 --set time.end=1 --set time.cfl=0.99 --set time.dt_max=0.01"
           " --set phases.water.eos.sound_speed=3"),
       1);
-  const std::string stopped = read(log);
+  const std::string stopped = read_text(log);
   EXPECT_NE(stopped.find("run stopped: step"), std::string::npos) << stopped;
   EXPECT_NE(stopped.find("layer 'water' particle id"), std::string::npos) << stopped;
   EXPECT_TRUE(fs::exists(fs::path(out) / "sheet_pile.h5"));  // the last frame, for inspection
   // geosph plot turns an output folder into PNGs.
-  EXPECT_EQ(run("plot " + out + " --field density"), 0) << read(log);
+  EXPECT_EQ(run("plot " + out + " --field density"), 0) << read_text(log);
   EXPECT_TRUE(fs::exists(fs::path(out) / "probes.png"));
   bool snapshot = false;
   for (const auto& e : fs::directory_iterator(out))
@@ -195,8 +189,8 @@ TEST(CommandLine, ExitCodesAndMessages) {
   fs::create_directories(bad);
   std::ofstream(bad / "probes.csv") << "t,level\n0,0.5\n0.1,oops\n";
   EXPECT_EQ(run("plot " + bad.string()), 2);  // a message, not a traceback
-  EXPECT_NE(read(log).find("probes.csv:3:2: 'oops' is not a number"), std::string::npos)
-      << read(log);
+  EXPECT_NE(read_text(log).find("probes.csv:3:2: 'oops' is not a number"), std::string::npos)
+      << read_text(log);
 }
 
 // A run owns its folder: a second run into it is refused unless it replaces (--overwrite) or
@@ -212,29 +206,29 @@ TEST(CommandLine, ARunOwnsItsOutputFolder) {
   auto run = [&](const std::string& extra) {
     return WEXITSTATUS(std::system((geosph + " " + args + extra + " > " + log + " 2>&1").c_str()));
   };
-  ASSERT_EQ(run(""), 0) << read(log);
-  const std::string first = read(fs::path(out) / "summary.json");
+  ASSERT_EQ(run(""), 0) << read_text(log);
+  const std::string first = read_text(fs::path(out) / "summary.json");
   EXPECT_NE(first.find("\"run_id\""), std::string::npos);
-  EXPECT_EQ(read(fs::path(out) / "sheet_pile.resolved.yaml").rfind("# run ", 0), 0u);
+  EXPECT_EQ(read_text(fs::path(out) / "sheet_pile.resolved.yaml").rfind("# run ", 0), 0u);
   EXPECT_EQ(run(""), 2);
-  EXPECT_NE(read(log).find("holds an earlier run"), std::string::npos) << read(log);
-  EXPECT_EQ(read(fs::path(out) / "summary.json"), first);  // untouched
-  EXPECT_EQ(run(" --overwrite"), 0) << read(log);
-  EXPECT_NE(read(fs::path(out) / "summary.json"), first);
+  EXPECT_NE(read_text(log).find("holds an earlier run"), std::string::npos) << read_text(log);
+  EXPECT_EQ(read_text(fs::path(out) / "summary.json"), first);  // untouched
+  EXPECT_EQ(run(" --overwrite"), 0) << read_text(log);
+  EXPECT_NE(read_text(fs::path(out) / "summary.json"), first);
   // A lock held by this (live) test process; then one whose process has ended.
   char host[256] = {};
   gethostname(host, sizeof host - 1);
   std::ofstream(fs::path(out) / ".geosph.lock") << getpid() << " " << host << " some-run\n";
   EXPECT_EQ(run(" --overwrite"), 2);
-  EXPECT_NE(read(log).find("in use by run some-run (pid " + std::to_string(getpid()) + ")"),
+  EXPECT_NE(read_text(log).find("in use by run some-run (pid " + std::to_string(getpid()) + ")"),
             std::string::npos)
-      << read(log);
+      << read_text(log);
   const pid_t child = fork();
   if (child == 0) _exit(0);
   waitpid(child, nullptr, 0);
   std::ofstream(fs::path(out) / ".geosph.lock", std::ios::trunc)
       << child << " " << host << " killed-run\n";
-  EXPECT_EQ(run(" --overwrite"), 0) << read(log);
+  EXPECT_EQ(run(" --overwrite"), 0) << read_text(log);
   EXPECT_FALSE(fs::exists(fs::path(out) / ".geosph.lock"));  // released at the end
 }
 
@@ -252,7 +246,7 @@ TEST(CommandLine, ThreadsWaitPassivelyUnlessTheUserChoseAPolicy) {
                                     std::pair{"OMP_WAIT_POLICY=active", "active"},
                                     std::pair{"OMP_WAIT_POLICY=PASSIVE", "PASSIVE"}}) {
     ASSERT_EQ(std::system((std::string(env) + " " + geosph + run).c_str()), 0) << env;
-    const std::string summary = read(out / "summary.json");
+    const std::string summary = read_text(out / "summary.json");
     EXPECT_NE(summary.find("\"omp_wait_policy\": \"" + std::string(policy) + "\""),
               std::string::npos)
         << env << "\n"
@@ -268,10 +262,10 @@ TEST(CommandLine, BenchPrintsOneLinePerThreadCount) {
     return WEXITSTATUS(std::system((bench + " " + args + " > " + log + " 2>&1").c_str()));
   };
   ASSERT_EQ(run(dam_break + " --steps 3 --threads 1,2 --repeat 2 --set particles.dx=0.05"), 0);
-  std::istringstream lines(read(log));
+  std::istringstream lines(read_text(log));
   std::vector<std::string> rows;
   for (std::string line; std::getline(lines, line);) rows.push_back(line);
-  ASSERT_EQ(rows.size(), 2u) << read(log);
+  ASSERT_EQ(rows.size(), 2u) << read_text(log);
   for (const char* key :
        {"\"particles\": ", "\"steps\": 3", "\"particle_steps_per_second\": ", "\"ns_per_pair\": ",
         "\"bytes_per_particle\": ", "\"repeats\": 2", "\"speedup_over_first\": "})
@@ -284,7 +278,7 @@ TEST(CommandLine, BenchPrintsOneLinePerThreadCount) {
   EXPECT_EQ(run(dam_break + " --threads one"), 2);
   EXPECT_EQ(run(dam_break + " --repeat 0"), 2);
   EXPECT_EQ(run("/nonexistent.yaml"), 2);
-  EXPECT_NE(read(log).find("/nonexistent.yaml"), std::string::npos);
+  EXPECT_NE(read_text(log).find("/nonexistent.yaml"), std::string::npos);
 }
 
 // The memory a case is admitted by bounds what its run takes, and not by much: the growth of
@@ -305,7 +299,7 @@ TEST(Outputs, MemoryEstimateBoundsTheRunsPeak) {
   rusage after{};
   getrusage(RUSAGE_SELF, &after);
   const double grown = (after.ru_maxrss - before.ru_maxrss) * 1024.0;
-  const std::string summary = read(fs::path(rq.out_dir) / "summary.json");
+  const std::string summary = read_text(fs::path(rq.out_dir) / "summary.json");
   const auto at = summary.find("\"memory_estimate_bytes\": ") + 25;
   const double estimate = std::stod(summary.substr(at, summary.find(',', at) - at));
   EXPECT_GE(out.report.frames, 2);

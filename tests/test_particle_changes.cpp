@@ -17,7 +17,7 @@ namespace {
 const std::string submerged =
     std::string(GEOSPH_SOURCE_DIR) + "/cases/submerged_soil/submerged_soil.yaml";
 
-std::unique_ptr<Case<2>> build() {
+std::unique_ptr<Case<2>> build_submerged() {
   return build_case<2>(Config::load_file(submerged, {"particles.dx=0.04"}),
                        builtin_registries<2>());
 }
@@ -72,7 +72,7 @@ TEST(ParticleSet, IdsAreNeverReused) {
 }
 
 TEST(ParticleChanges, EnteringPoreWaterTakesItsPartialDensity) {
-  auto cs = build();
+  auto cs = build_submerged();
   auto& sim = cs->sim;
   sim.initialize();
   auto& W = sim.world.layers[sim.world.layer_index("water")];
@@ -110,7 +110,7 @@ TEST(ParticleChanges, RestartInTheMiddleContinuesBitForBit) {
   fs::create_directories(dir);
   const std::string checkpoint = (dir / "mid.h5").string();
 
-  auto a = build();
+  auto a = build_submerged();
   const std::size_t water = a->sim.world.layer_index("water");
   a->sim.components.push_back(std::make_unique<Exchanger>(water));
   a->sim.initialize();
@@ -121,7 +121,7 @@ TEST(ParticleChanges, RestartInTheMiddleContinuesBitForBit) {
   write_checkpoint<2>(checkpoint, a->sim.world, state, "");
   for (int k = 0; k < 20; ++k) a->sim.step();
 
-  auto b = build();
+  auto b = build_submerged();
   b->sim.components.push_back(std::make_unique<Exchanger>(water));
   StateMap loaded;
   read_checkpoint<2>(checkpoint, b->sim.world, loaded);

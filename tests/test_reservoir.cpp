@@ -8,8 +8,10 @@
 
 #include "apps/case/case_builder.hpp"
 #include "boundaries/reservoir.hpp"
+#include "tests/case_runner.hpp"
 
 using namespace geosph;
+using testing_support::build_from_text;
 
 namespace {
 std::string tank(const std::string& reservoir) {
@@ -32,12 +34,6 @@ probes:
 )";
 }
 
-std::unique_ptr<Case<2>> build(const std::string& text) {
-  auto cs = build_case<2>(Config::load_string(text, "tank.yaml"), builtin_registries<2>());
-  cs->sim.initialize();
-  return cs;
-}
-
 double total(const Case<2>& cs, const std::string& name) {
   for (const auto& c : cs.counters)
     if (c.name == name) return c.value();
@@ -48,9 +44,10 @@ double total(const Case<2>& cs, const std::string& name) {
 
 TEST(Reservoir, HoldsALevelAlongATable) {
   // Still, then up 0.1 m in 0.4 s, then down 0.06 m in 0.4 s, then still.
-  auto cs = build(
+  auto cs = build_from_text(
       tank("{name: tank_level, model: reservoir, layer: water, zone: {min: [0, 0.02], max: [0.2, "
-           "0.7]}, level: [[0, 0.3], [0.1, 0.3], [0.5, 0.4], [0.9, 0.34]]}"));
+           "0.7]}, level: [[0, 0.3], [0.1, 0.3], [0.5, 0.4], [0.9, 0.34]]}"),
+      "tank.yaml");
   const Reservoir<2>* res = nullptr;
   for (const auto& c : cs->sim.components)
     if (c->name() == "tank_level") res = dynamic_cast<const Reservoir<2>*>(c.get());
@@ -78,7 +75,7 @@ TEST(Reservoir, HoldsALevelAlongATable) {
 TEST(Reservoir, RefusesWhatItCannotHold) {
   auto fails = [](const std::string& reservoir, const std::string& says) {
     try {
-      build(tank(reservoir));
+      build_from_text(tank(reservoir), "tank.yaml");
       ADD_FAILURE() << "accepted " << reservoir;
     } catch (const ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();

@@ -19,15 +19,11 @@ using namespace geosph;
 using testing_support::expect_same_state;
 using testing_support::without_run_id;
 namespace fs = std::filesystem;
+using testing_support::checkpoints_in;
+using testing_support::read_text;
+using testing_support::sheet_pile;
 
 namespace {
-std::string read(const fs::path& p) {
-  return testing_support::read_text(p);
-}
-std::vector<fs::path> checkpoints(const fs::path& out) {
-  return testing_support::checkpoints_in(out);
-}
-const std::string sheet_pile = std::string(GEOSPH_SOURCE_DIR) + "/cases/sheet_pile/sheet_pile.yaml";
 const std::vector<std::string> coarse = {"particles.dx=0.04", "output.frame_interval=0.1",
                                          "output.checkpoint_interval=0.2",
                                          "output.checkpoints_kept=10"};
@@ -37,7 +33,7 @@ World<2> load(const fs::path& checkpoint, const std::string& file = sheet_pile,
   return testing_support::load_checkpoint(checkpoint, file, overrides);
 }
 
-CaseOutcome run(const std::string& out, double end, const std::string& restart = {}) {
+CaseOutcome run_sheet_pile(const std::string& out, double end, const std::string& restart = {}) {
   CaseRequest rq;
   rq.file = sheet_pile;
   rq.overrides = coarse;
@@ -56,18 +52,19 @@ TEST(Restart, ContinuesBitForBitAndKeepsTheOutputs) {
   const std::string b = (fs::path(testing::TempDir()) / "geosph_restart_b").string();
   fs::remove_all(a);
   fs::remove_all(b);
-  const auto full = run(a, 0.6);
-  const auto cps = checkpoints(a);
+  const auto full = run_sheet_pile(a, 0.6);
+  const auto cps = checkpoints_in(a);
   ASSERT_GE(cps.size(), 3u);
   // Restart from the first interval checkpoint, in a copy of the output folder.
   fs::copy(a, b, fs::copy_options::recursive);
-  const auto resumed = run(b, 0.6, (fs::path(b) / "checkpoints" / cps.front().filename()).string());
-  expect_same_state(load(cps.back()), load(checkpoints(b).back()));
+  const auto resumed =
+      run_sheet_pile(b, 0.6, (fs::path(b) / "checkpoints" / cps.front().filename()).string());
+  expect_same_state(load(cps.back()), load(checkpoints_in(b).back()));
   EXPECT_EQ(full.report.steps, resumed.report.steps);
   EXPECT_LT(resumed.report.steps_this_run, full.report.steps_this_run);
-  EXPECT_EQ(read(fs::path(a) / "probes.csv"), read(fs::path(b) / "probes.csv"));
-  EXPECT_EQ(without_run_id(read(fs::path(a) / "sheet_pile.pvd")),
-            without_run_id(read(fs::path(b) / "sheet_pile.pvd")));
+  EXPECT_EQ(read_text(fs::path(a) / "probes.csv"), read_text(fs::path(b) / "probes.csv"));
+  EXPECT_EQ(without_run_id(read_text(fs::path(a) / "sheet_pile.pvd")),
+            without_run_id(read_text(fs::path(b) / "sheet_pile.pvd")));
   EXPECT_EQ(full.results.at("pile_crossings"), resumed.results.at("pile_crossings"));
 }
 
@@ -90,15 +87,15 @@ void expect_restart_bit_for_bit(const std::string& rel, const std::vector<std::s
   rq.overwrite = true;  // the folder of an earlier test run
   rq.threads = 2;
   const auto full = run_case(rq);
-  const auto cps = checkpoints(a);
+  const auto cps = checkpoints_in(a);
   ASSERT_GE(cps.size(), 3u);
   fs::copy(a, b, fs::copy_options::recursive);
   rq.out_dir = b;
   rq.restart = (fs::path(b) / "checkpoints" / cps.front().filename()).string();
   const auto resumed = run_case(rq);
-  expect_same_state(load(cps.back(), file, {dx}), load(checkpoints(b).back(), file, {dx}));
+  expect_same_state(load(cps.back(), file, {dx}), load(checkpoints_in(b).back(), file, {dx}));
   EXPECT_LT(resumed.report.steps_this_run, full.report.steps_this_run);
-  EXPECT_EQ(read(fs::path(a) / "probes.csv"), read(fs::path(b) / "probes.csv"));
+  EXPECT_EQ(read_text(fs::path(a) / "probes.csv"), read_text(fs::path(b) / "probes.csv"));
 }
 }  // namespace
 
@@ -133,7 +130,7 @@ TEST(Restart, WrongCheckpointIsAClearError) {
   const std::string junk = (fs::path(out) / "junk.h5").string();
   std::ofstream(junk) << "not hdf5";
   try {
-    run(out, 0.1, junk);
+    run_sheet_pile(out, 0.1, junk);
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("not a readable HDF5 checkpoint"), std::string::npos)
@@ -161,7 +158,7 @@ void set_attribute(hid_t obj, const char* name, double v) {
 }
 std::string restart_error(const std::string& out, const fs::path& cp) {
   try {
-    run(out, 0.4, cp.string());
+    run_sheet_pile(out, 0.4, cp.string());
   } catch (const std::exception& e) {
     return e.what();
   }
@@ -175,9 +172,9 @@ std::string restart_error(const std::string& out, const fs::path& cp) {
 TEST(Restart, DamagedOrForeignCheckpointsAreRefusedSayingWhatIsWrong) {
   const std::string a = (fs::path(testing::TempDir()) / "geosph_restart_checked").string();
   fs::remove_all(a);
-  run(a, 0.2);
-  const fs::path cp = checkpoints(a).front();
-  EXPECT_NO_THROW(run(a, 0.4, cp.string()));  // longer than the checkpoint's run: fine
+  run_sheet_pile(a, 0.2);
+  const fs::path cp = checkpoints_in(a).front();
+  EXPECT_NO_THROW(run_sheet_pile(a, 0.4, cp.string()));  // longer than the checkpoint's run: fine
 
   const fs::path halo =
       damaged(cp, "halo", [](hid_t, hid_t g) { set_attribute(g, "halo_count", 1e12); });
@@ -245,7 +242,8 @@ TEST(Restart, DamagedOrForeignCheckpointsAreRefusedSayingWhatIsWrong) {
   }
   rq.force = true;
   run_case(rq);
-  EXPECT_NE(read(fs::path(a) / "summary.json").find("\"restart_forced_past\""), std::string::npos);
+  EXPECT_NE(read_text(fs::path(a) / "summary.json").find("\"restart_forced_past\""),
+            std::string::npos);
 }
 
 // A write that fails (the frame's temporary file is /dev/full: "No space left on device") stops the
@@ -261,7 +259,7 @@ TEST(Restart, FailedWriteStopsTheRunAndItContinuesFromTheLastCheckpoint) {
   fs::create_symlink("/dev/full", trap);
   std::string message;
   try {
-    run(a, 0.6);
+    run_sheet_pile(a, 0.6);
   } catch (const WriteError& e) {
     message = e.what();
   }
@@ -275,10 +273,10 @@ TEST(Restart, FailedWriteStopsTheRunAndItContinuesFromTheLastCheckpoint) {
   EXPECT_FALSE(fs::exists(fs::path(a) / "sheet_pile_water_00003.vtp"));
   EXPECT_FALSE(fs::exists(fs::path(a) / "summary.json"));
   EXPECT_FALSE(fs::is_symlink(trap));  // the partial file is removed, not renamed into place
-  run(a, 0.6, last);
-  run(whole, 0.6);
-  EXPECT_EQ(read(fs::path(a) / "probes.csv"), read(fs::path(whole) / "probes.csv"));
-  expect_same_state(load(checkpoints(whole).back()), load(checkpoints(a).back()));
+  run_sheet_pile(a, 0.6, last);
+  run_sheet_pile(whole, 0.6);
+  EXPECT_EQ(read_text(fs::path(a) / "probes.csv"), read_text(fs::path(whole) / "probes.csv"));
+  expect_same_state(load(checkpoints_in(whole).back()), load(checkpoints_in(a).back()));
 }
 
 TEST(Restart, KilledRunRestartsFromItsLastCheckpoint) {
@@ -301,7 +299,7 @@ TEST(Restart, KilledRunRestartsFromItsLastCheckpoint) {
   ASSERT_EQ(std::system(script.c_str()), 0);
   ASSERT_FALSE(fs::exists(fs::path(killed) / "summary.json")) << "the run finished before the kill";
   // Every checkpoint under its final name is whole (a partial one is only ever a .tmp).
-  const auto cps = checkpoints(killed);
+  const auto cps = checkpoints_in(killed);
   ASSERT_FALSE(cps.empty());
   for (const auto& c : cps) EXPECT_NO_THROW(load(c)) << c;
   const std::string log = (fs::path(testing::TempDir()) / "geosph_killed.log").string();
@@ -309,10 +307,10 @@ TEST(Restart, KilledRunRestartsFromItsLastCheckpoint) {
                          cps.back().string() + " > " + log + " 2>&1")
                             .c_str()),
             0)
-      << read(log);
+      << read_text(log);
   ASSERT_EQ(std::system((geosph + " run " + sheet_pile + args + " --out " + whole).c_str()), 0);
-  expect_same_state(load(checkpoints(whole).back()), load(checkpoints(killed).back()));
-  EXPECT_EQ(read(fs::path(whole) / "probes.csv"), read(fs::path(killed) / "probes.csv"));
+  expect_same_state(load(checkpoints_in(whole).back()), load(checkpoints_in(killed).back()));
+  EXPECT_EQ(read_text(fs::path(whole) / "probes.csv"), read_text(fs::path(killed) / "probes.csv"));
 }
 
 TEST(Restart, InterruptSavesACheckpointAndSaysHowToContinue) {
@@ -327,8 +325,8 @@ TEST(Restart, InterruptSavesACheckpointAndSaysHowToContinue) {
                              " done; sleep 0.3; kill -INT $pid; wait $pid; echo $? > " +
                              log + ".rc'";
   ASSERT_EQ(std::system(script.c_str()), 0);
-  EXPECT_EQ(read(log + ".rc"), "130\n");
-  const std::string msg = read(log);
+  EXPECT_EQ(read_text(log + ".rc"), "130\n");
+  const std::string msg = read_text(log);
   EXPECT_NE(msg.find("interrupted by signal 2"), std::string::npos) << msg;
   const auto at = msg.find("--restart ");
   ASSERT_NE(at, std::string::npos) << msg;

@@ -16,8 +16,8 @@ using namespace geosph;
 using testing_support::terzaghi_scores;
 
 namespace {
-CaseOutcome run(const std::string& rel, std::vector<std::string> overrides,
-                const std::string& tag) {
+CaseOutcome run_seepage_case(const std::string& rel, std::vector<std::string> overrides,
+                             const std::string& tag) {
   return testing_support::run_shipped_case(rel, std::move(overrides), "seepage_" + tag);
 }
 using testing_support::mean;
@@ -52,7 +52,8 @@ Darcy darcy(const CaseOutcome& r) {
 // Submerged soil at rest: p_w = gamma_w (d + h_water) within the hydrostatic tolerance (L2 < 2 %,
 // REFERENCES 2) throughout, and the mudline and the water surface stay put.
 TEST(SubmergedSoil, PorePressureHydrostaticAndMudlineStill) {
-  const auto r = run("submerged_soil/submerged_soil.yaml", {"particles.dx=0.04"}, "coarse");
+  const auto r =
+      run_seepage_case("submerged_soil/submerged_soil.yaml", {"particles.dx=0.04"}, "coarse");
   EXPECT_LT(r.results.at("max_pore_pressure_error"), 0.02);
   EXPECT_NEAR(r.results.at("mudline"), 0.6, 1e-3);
   EXPECT_NEAR(r.results.at("water_level"), 1.0, 0.02);  // half a spacing
@@ -62,8 +63,10 @@ TEST(SubmergedSoil, PorePressureHydrostaticAndMudlineStill) {
 // below 10 % (the dry column's bound; with the full instead of the buoyant weight it would be
 // 64 % off).
 TEST(SubmergedSoil, EffectiveStressErrorFallsWithResolution) {
-  const auto coarse = run("submerged_soil/submerged_soil.yaml", {"particles.dx=0.04"}, "c");
-  const auto fine = run("submerged_soil/submerged_soil.yaml", {"particles.dx=0.02"}, "f");
+  const auto coarse =
+      run_seepage_case("submerged_soil/submerged_soil.yaml", {"particles.dx=0.04"}, "c");
+  const auto fine =
+      run_seepage_case("submerged_soil/submerged_soil.yaml", {"particles.dx=0.02"}, "f");
   for (const char* p : {"sigma_v_error", "sigma_h_error"})
     EXPECT_LT(mean(fine.report.series.of(p)), mean(coarse.report.series.of(p))) << p;
   EXPECT_LT(fine.results.at("max_sigma_v_error"), 0.1);
@@ -73,7 +76,8 @@ TEST(SubmergedSoil, EffectiveStressErrorFallsWithResolution) {
 // Both effective stresses within the dry column's 10 % at dx = 0.01 m (met: docs/VALIDATION.md);
 // about three minutes on one core, so run by hand with --gtest_also_run_disabled_tests.
 TEST(SubmergedSoil, DISABLED_EffectiveStressWithinTenPercentAtFineResolution) {
-  const auto fine = run("submerged_soil/submerged_soil.yaml", {"particles.dx=0.01"}, "k0");
+  const auto fine =
+      run_seepage_case("submerged_soil/submerged_soil.yaml", {"particles.dx=0.01"}, "k0");
   EXPECT_LT(fine.results.at("max_sigma_v_error"), 0.1);
   EXPECT_LT(fine.results.at("max_sigma_h_error"), 0.1);
   EXPECT_LT(fine.results.at("max_pore_pressure_error"), 0.02);
@@ -89,9 +93,10 @@ struct DarcyRuns {
 };
 DarcyRuns darcy_runs() {
   return {
-      run("darcy_column/darcy_column.yaml", {"particles.dx=0.02"}, "darcy_a"),
-      run("darcy_column/darcy_column.yaml",
-          {"particles.dx=0.02", "couplings.seepage.law.hydraulic_conductivity=0.005"}, "darcy_b")};
+      run_seepage_case("darcy_column/darcy_column.yaml", {"particles.dx=0.02"}, "darcy_a"),
+      run_seepage_case("darcy_column/darcy_column.yaml",
+                       {"particles.dx=0.02", "couplings.seepage.law.hydraulic_conductivity=0.005"},
+                       "darcy_b")};
 }
 
 TEST(DarcyColumn, FluxIsLinearInKAndThePlugStays) {
@@ -151,8 +156,9 @@ double mean_between(const CaseOutcome& r, const std::string& probe, double t0, d
 // by about 1.2 s the pore water has moved most of a spacing against the water above the plug
 // and the plug's top face breaks down (docs/VALIDATION.md, Darcy plug).
 TEST(DarcyPlug, HeldHeadsAndAFluxThatDoesNotFall) {
-  const auto r = run("darcy_plug/darcy_plug.yaml",
-                     {"particles.dx=0.02", "couplings.0.law.hydraulic_conductivity=1e-2"}, "plug");
+  const auto r = run_seepage_case(
+      "darcy_plug/darcy_plug.yaml",
+      {"particles.dx=0.02", "couplings.0.law.hydraulic_conductivity=1e-2"}, "plug");
   const double dx = 0.02;
   for (double level : r.report.series.of("level_left")) EXPECT_NEAR(level, 0.9, 0.5 * dx);
   for (double level : r.report.series.of("level_right")) EXPECT_NEAR(level, 0.8, 0.5 * dx);
@@ -166,7 +172,8 @@ TEST(DarcyPlug, HeldHeadsAndAFluxThatDoesNotFall) {
 // refined: 1.045 at dx = 0.02 (t from 0.4 s); the rows of a wall at the fluid's spacing had
 // held the pore water beside the walls 12 % back, which the middle's excess made up for.
 TEST(DarcyPlug, DISABLED_DarcyInsideThePlug) {
-  const auto r = run("darcy_plug/darcy_plug.yaml", {"particles.dx=0.02"}, "plug_inside");
+  const auto r =
+      run_seepage_case("darcy_plug/darcy_plug.yaml", {"particles.dx=0.02"}, "plug_inside");
   const Plug p = plug(r, 0.4);
   EXPECT_NEAR(p.flux / (1e-3 * p.middle_gradient), 1.0, 0.03);
   EXPECT_GT(p.middle_gradient, 0.4);  // driven: most of the held 0.1 m is lost in the plug
@@ -178,10 +185,10 @@ TEST(DarcyPlug, DISABLED_DarcyInsideThePlug) {
 // q / (k i) = 1.12 (the smeared faces resist too little: 1.01-1.03 at dx = 0.01).
 TEST(DarcyPlug, DISABLED_WholePlugLosesItsHeadEvenlyAndPassesKTimesI) {
   for (const char* k : {"1e-3", "1e-4"}) {
-    const auto r =
-        run("darcy_plug/darcy_plug.yaml",
-            {"particles.dx=0.02", std::string("couplings.0.law.hydraulic_conductivity=") + k},
-            std::string("plug_") + k);
+    const auto r = run_seepage_case(
+        "darcy_plug/darcy_plug.yaml",
+        {"particles.dx=0.02", std::string("couplings.0.law.hydraulic_conductivity=") + k},
+        std::string("plug_") + k);
     const Plug p = plug(r, 0.4);
     for (double third : p.thirds) EXPECT_NEAR(third, 1.0 / 3.0, 0.05 / 3.0) << k;
     EXPECT_NEAR(p.flux / (std::stod(k) * p.whole_gradient), 1.0, 0.03) << k;
@@ -196,12 +203,13 @@ TEST(DarcyPlug, DISABLED_WholePlugLosesItsHeadEvenlyAndPassesKTimesI) {
 // against 0.988). With the wall rows at the fluid's spacing the bed did not lift by i = 1.4 (the
 // legs lost the head), which is what the issue saw.
 TEST(CriticalGradient, BedLiftsAtTheCriticalGradient) {
-  const auto r = run("critical_gradient/critical_gradient.yaml",
-                     {"particles.dx=0.02", "phases.1.law.young_modulus=1.5e6", "time.end=1.4",
-                      "boundaries.1.level=[[0, 1.06], [1.4, 1.16]]", "phases.0.blocks.0.head=1.06",
-                      "phases.0.blocks.1.head=1.06", "phases.0.blocks.2.max=[0.3, 1.06]",
-                      "phases.0.blocks.3.head=[[0.3, 1.06], [0.5, 0.9]]"},
-                     "critical");
+  const auto r = run_seepage_case(
+      "critical_gradient/critical_gradient.yaml",
+      {"particles.dx=0.02", "phases.1.law.young_modulus=1.5e6", "time.end=1.4",
+       "boundaries.1.level=[[0, 1.06], [1.4, 1.16]]", "phases.0.blocks.0.head=1.06",
+       "phases.0.blocks.1.head=1.06", "phases.0.blocks.2.max=[0.3, 1.06]",
+       "phases.0.blocks.3.head=[[0.3, 1.06], [0.5, 0.9]]"},
+      "critical");
   const auto& s = r.report.series;
   const double gamma_w = 1000.0 * 9.81, i_c = 1.65 * 0.65;
   std::vector<double> gradient;
@@ -226,7 +234,8 @@ TEST(CriticalGradient, BedLiftsAtTheCriticalGradient) {
 // 2 %, sigma'_v within the dry column's 10 %, the mudline still, over 0.4 s (the pore-pressure
 // error peaks at 0.02 s; sigma'_v is at 0.0851 by 0.4 s and 0.0862 at 1 s).
 TEST(SubmergedSoil3D, PorePressureAndEffectiveStressAtRest) {
-  const auto r = run("submerged_soil_3d/submerged_soil_3d.yaml", {"time.end=0.4"}, "3d");
+  const auto r =
+      run_seepage_case("submerged_soil_3d/submerged_soil_3d.yaml", {"time.end=0.4"}, "3d");
   EXPECT_LT(r.results.at("max_pore_pressure_error"), 0.02);
   EXPECT_LT(r.results.at("max_sigma_v_error"), 0.1);
   EXPECT_NEAR(r.results.at("mudline"), 0.3, 1e-3);

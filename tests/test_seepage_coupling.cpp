@@ -42,7 +42,7 @@ struct Lattice {
   }
 };
 
-Lattice build(const std::string& law) {
+Lattice build_lattice(const std::string& law) {
   Lattice t;
   t.cs =
       build_case<2>(Config::load_string(case_text(law), "lattice.yaml"), builtin_registries<2>());
@@ -56,7 +56,7 @@ Lattice build(const std::string& law) {
 }  // namespace
 
 TEST(SeepageCoupling, PorosityOfAUniformLatticeIsTheSoils) {
-  auto t = build("{model: darcy, hydraulic_conductivity: 1.0e-3}");
+  auto t = build_lattice("{model: darcy, hydraulic_conductivity: 1.0e-3}");
   const auto& W = t.layer(t.water);
   int inside = 0;
   for (std::size_t i = 0; i < W.size(); ++i) {
@@ -72,7 +72,7 @@ TEST(SeepageCoupling, PorosityOfAUniformLatticeIsTheSoils) {
 }
 
 TEST(SeepageCoupling, DragOpposesTheRelativeFlowEqualAndOpposite) {
-  auto t = build("{model: darcy, hydraulic_conductivity: 1.0e-3}");
+  auto t = build_lattice("{model: darcy, hydraulic_conductivity: 1.0e-3}");
   const auto& w = t.cs->sim.world;
   Vec<2> on_water = Vec<2>::Zero(), on_soil = Vec<2>::Zero();
   double scale = 0.0;
@@ -99,9 +99,9 @@ TEST(SeepageCoupling, DragOpposesTheRelativeFlowEqualAndOpposite) {
 }
 
 TEST(SeepageCoupling, InertialTermScalesTheDragByOnePlusBnVk) {
-  const auto darcy = build("{model: darcy, hydraulic_conductivity: 1.0e-3}");
+  const auto darcy = build_lattice("{model: darcy, hydraulic_conductivity: 1.0e-3}");
   const double b = 2000.0;  // s^2/m^2
-  const auto forch = build(
+  const auto forch = build_lattice(
       "{model: forchheimer, hydraulic_conductivity: 1.0e-3, "
       "inertial_coefficient: 2000}");
   const auto& W = darcy.layer(darcy.water);
@@ -114,7 +114,7 @@ TEST(SeepageCoupling, InertialTermScalesTheDragByOnePlusBnVk) {
 }
 
 TEST(SeepageCoupling, PorePressureIsTheShepardMeanOfTheWaters) {
-  auto t = build("{model: darcy, hydraulic_conductivity: 1.0e-3}");
+  auto t = build_lattice("{model: darcy, hydraulic_conductivity: 1.0e-3}");
   const auto& S = t.layer(t.soil);
   const auto& W = t.layer(t.water);
   for (std::size_t i = 0; i < S.size(); ++i) {
@@ -141,8 +141,8 @@ TEST(SeepageLaws, ErgunConductivityFollowsKozenyCarmanAndDarcyIsForchheimerWitho
   EXPECT_LT(k[0], 1e-1);
   EXPECT_TRUE(ergun.inertial());
   EXPECT_FALSE(DarcyLaw(1e-3).inertial());
-  const auto d = build("{model: darcy, hydraulic_conductivity: 1.0e-3}");
-  const auto f = build(
+  const auto d = build_lattice("{model: darcy, hydraulic_conductivity: 1.0e-3}");
+  const auto f = build_lattice(
       "{model: forchheimer, hydraulic_conductivity: 1.0e-3, "
       "inertial_coefficient: 0}");
   for (std::size_t i = 0; i < d.layer(d.water).size(); ++i)
@@ -162,15 +162,15 @@ TEST(SeepageLaws, KozenyCarmanFromTheGrainSizeOrScaledFromAReference) {
   KozenyCarmanLaw(NAN, 1e-3, 2e-3, 0.35).resistance({n, 1000.0}, {k, b});
   EXPECT_NEAR(k[0], 2e-3, 1e-15);
   EXPECT_NEAR(k[1], 2e-3 * carman(0.45) / carman(0.35), 1e-15);
-  const auto built = build("{model: kozeny_carman, grain_diameter: 0.79e-3}");
+  const auto built = build_lattice("{model: kozeny_carman, grain_diameter: 0.79e-3}");
   const auto& S = built.layer(built.soil);
-  for (double kk : S.scalar("hydraulic_conductivity"))  // porosity 0.4 in build()
+  for (double kk : S.scalar("hydraulic_conductivity"))  // porosity 0.4 in build_lattice()
     EXPECT_NEAR(kk, 1000.0 * 9.81 * 0.79e-3 * 0.79e-3 * carman(0.4) / (180.0 * 1e-3), 1e-12);
   for (const char* bad : {"{model: kozeny_carman}",
                           "{model: kozeny_carman, grain_diameter: 1e-3, reference_porosity: 0.3}",
                           "{model: kozeny_carman, reference_conductivity: 1e-3}"}) {
     try {
-      build(bad);
+      build_lattice(bad);
       ADD_FAILURE() << bad;
     } catch (const ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find("couplings.0.law"), std::string::npos) << e.what();

@@ -10,8 +10,8 @@
 using namespace geosph;
 
 namespace {
-CaseOutcome run(const std::string& rel, std::vector<std::string> overrides,
-                const std::string& tag) {
+CaseOutcome run_soil_case(const std::string& rel, std::vector<std::string> overrides,
+                          const std::string& tag) {
   return testing_support::run_shipped_case(rel, std::move(overrides), "soil_" + tag);
 }
 using testing_support::mean;
@@ -39,10 +39,10 @@ double gradient_consistency_error(double h_over_dx) {
 // it, at a fixed h / dx, it cannot fall: both resolutions must then lie within 1.5 times it), and
 // the column stands (no blow-up, the top stays at H).
 TEST(SoilColumnAtRest, ErrorFallsWithResolution) {
-  const auto coarse =
-      run("soil_column_at_rest/soil_column_at_rest.yaml", {"particles.dx=0.05"}, "coarse");
+  const auto coarse = run_soil_case("soil_column_at_rest/soil_column_at_rest.yaml",
+                                    {"particles.dx=0.05"}, "coarse");
   const auto fine =
-      run("soil_column_at_rest/soil_column_at_rest.yaml", {"particles.dx=0.025"}, "fine");
+      run_soil_case("soil_column_at_rest/soil_column_at_rest.yaml", {"particles.dx=0.025"}, "fine");
   for (const char* p : {"sigma_v_error", "sigma_h_error"}) {
     const double e_coarse = mean(coarse.report.series.of(p)),
                  e_fine = mean(fine.report.series.of(p));
@@ -60,11 +60,11 @@ TEST(SoilColumnAtRest, ErrorFallsWithResolution) {
 // the initial height, the wedge comes to rest, and a stronger soil runs out less far.
 TEST(ColumnCollapse, PlateauStaysAndRunOutFallsWithFriction) {
   const double dx = 0.005, h0 = 0.1;
-  const auto weak =
-      run("column_collapse/column_collapse.yaml", {"particles.dx=0.005"}, "collapse_weak");
+  const auto weak = run_soil_case("column_collapse/column_collapse.yaml", {"particles.dx=0.005"},
+                                  "collapse_weak");
   const auto strong =
-      run("column_collapse/column_collapse.yaml",
-          {"particles.dx=0.005", "phases.soil.law.friction_angle=30"}, "collapse_strong");
+      run_soil_case("column_collapse/column_collapse.yaml",
+                    {"particles.dx=0.005", "phases.soil.law.friction_angle=30"}, "collapse_strong");
   for (const auto* r : {&weak, &strong}) {
     EXPECT_NEAR(r->results.at("plateau"), h0, dx);
     EXPECT_GT(r->results.at("relative_runout"), 0.1);
@@ -97,8 +97,8 @@ TEST(ColumnCollapse, PlateauStaysAndRunOutFallsWithFriction) {
 // wedge erodes the undisturbed zone and runs out too far; kept with its tolerances. The run-out
 // is the deposit's, by both measures (the furthest particle is a film's, not the deposit's).
 TEST(ColumnCollapse, DISABLED_RunOutInScalingBandAndFailureLineAtMohrCoulombAngle) {
-  const auto r =
-      run("column_collapse/column_collapse.yaml", {"particles.dx=0.005"}, "collapse_gate");
+  const auto r = run_soil_case("column_collapse/column_collapse.yaml", {"particles.dx=0.005"},
+                               "collapse_gate");
   for (const char* d : {"relative_runout_mass", "relative_runout_deposit"}) {
     EXPECT_GE(r.results.at(d), 1.2 * 0.5) << d;
     EXPECT_LE(r.results.at(d), 1.8 * 0.5) << d;
@@ -116,10 +116,10 @@ TEST(ColumnCollapse, DISABLED_RunOutInScalingBandAndFailureLineAtMohrCoulombAngl
 // target 1.35 <= FOS <= 1.45 (REFERENCES.md section 3). Factors from 1.30 keep the test short;
 // below 1.30 the slope stands (the full curve is in docs/VALIDATION.md).
 TEST(SlopeDry, FactorOfSafetyByStrengthReduction) {
-  const auto r = run("slope_dry/slope_dry.yaml",
-                     {"particles.dx=1.0", "strength_reduction.factors.from=1.30",
-                      "strength_reduction.factors.to=1.60"},
-                     "slope");
+  const auto r = run_soil_case("slope_dry/slope_dry.yaml",
+                               {"particles.dx=1.0", "strength_reduction.factors.from=1.30",
+                                "strength_reduction.factors.to=1.60"},
+                               "slope");
   const double fos = r.results.at("factor_of_safety");
   EXPECT_GE(fos, 1.35 - 1e-9);
   EXPECT_LE(fos, 1.45 + 1e-9);
@@ -131,9 +131,9 @@ TEST(SlopeDry, FactorOfSafetyByStrengthReduction) {
 // At H / dx = 20 (the resolution of docs/VALIDATION.md) the largest plastic strain at the factor
 // of safety is in the toe box: the band runs through the toe.
 TEST(SlopeDry, PlasticBandThroughTheToeAtTwentyParticlesPerHeight) {
-  const auto r = run("slope_dry/slope_dry.yaml",
-                     {"strength_reduction.factors.from=1.30", "strength_reduction.factors.to=1.45"},
-                     "slope20");
+  const auto r = run_soil_case(
+      "slope_dry/slope_dry.yaml",
+      {"strength_reduction.factors.from=1.30", "strength_reduction.factors.to=1.45"}, "slope20");
   const double fos = r.results.at("factor_of_safety");
   EXPECT_GE(fos, 1.35 - 1e-9);
   EXPECT_LE(fos, 1.45 + 1e-9);

@@ -11,8 +11,10 @@
 #include <string>
 
 #include "apps/case/case_builder.hpp"
+#include "tests/case_runner.hpp"
 
 using namespace geosph;
+using testing_support::build_from_text;
 
 namespace {
 constexpr double kG = 9.81, kWallFriction = 20.0;
@@ -35,12 +37,6 @@ walls:
   - {name: base, holds: [soil], slip: )" +
          slip + R"(, block: {min: [-0.05, -0.02], max: [0.5, 0.0], normal: [0, 1]}}
 )";
-}
-
-std::unique_ptr<Case<2>> build(const std::string& text) {
-  auto cs = build_case<2>(Config::load_string(text, "block.yaml"), builtin_registries<2>());
-  cs->sim.initialize();
-  return cs;
 }
 
 // The block's mean velocity along the slope at each step to t_end; the slope of a least-squares
@@ -66,7 +62,7 @@ double sliding_acceleration(Case<2>& cs, double t_from, double t_end) {
 // other results (a von Mises clay column's slump, tests/test_plugins.cpp) beyond their bounds.
 TEST(SoilWall, DISABLED_StressFreeSoilFeelsNoPush) {
   for (const std::string slip : {"no_slip", "free_slip", "frictional, friction_angle: 20"}) {
-    auto cs = build(block_case(0.0, slip, "none"));
+    auto cs = build_from_text(block_case(0.0, slip, "none"), "block.yaml");
     const auto& w = cs->sim.world;
     const auto& L = w.layers[w.layer_index("soil")];
     for (std::size_t i = 0; i < L.size(); ++i)
@@ -75,7 +71,7 @@ TEST(SoilWall, DISABLED_StressFreeSoilFeelsNoPush) {
 }
 
 TEST(SoilWall, GeostaticBlockIsHeldUpByItsOwnStress) {
-  auto cs = build(block_case(0.0, "frictional, friction_angle: 20", "k0"));
+  auto cs = build_from_text(block_case(0.0, "frictional, friction_angle: 20", "k0"), "block.yaml");
   const auto& w = cs->sim.world;
   const auto& L = w.layers[w.layer_index("soil")];
   double a_y = 0.0;
@@ -88,7 +84,8 @@ TEST(SoilWall, GeostaticBlockIsHeldUpByItsOwnStress) {
 // gathered while it stuck, and that holds the rows above it.
 TEST(SoilWall, DISABLED_BlockSlidesAtTheCoulombAccelerationAboveTheWallFrictionAngle) {
   for (double beta : {30.0, 40.0}) {
-    auto cs = build(block_case(beta, "frictional, friction_angle: 20", "k0"));
+    auto cs =
+        build_from_text(block_case(beta, "frictional, friction_angle: 20", "k0"), "block.yaml");
     const double expected =
         kG * (std::sin(rad(beta)) - std::cos(rad(beta)) * std::tan(rad(kWallFriction)));
     const double a = sliding_acceleration(*cs, 0.05, 0.3);
@@ -97,7 +94,7 @@ TEST(SoilWall, DISABLED_BlockSlidesAtTheCoulombAccelerationAboveTheWallFrictionA
 }
 
 TEST(SoilWall, BlockStaysBelowTheWallFrictionAngle) {
-  auto cs = build(block_case(10.0, "frictional, friction_angle: 20", "k0"));
+  auto cs = build_from_text(block_case(10.0, "frictional, friction_angle: 20", "k0"), "block.yaml");
   const double a = sliding_acceleration(*cs, 0.05, 0.3);
   EXPECT_LT(std::fabs(a), 0.01 * kG * std::sin(rad(10.0)));
 }
@@ -106,14 +103,14 @@ TEST(SoilWall, BlockStaysBelowTheWallFrictionAngle) {
 // block slides at g sin(beta) (4.894 against 4.905 m/s^2; it slid at 4.58 while the wall copied
 // the soil's shear).
 TEST(SoilWall, FreeSlipHoldsNoShear) {
-  auto free = build(block_case(30.0, "free_slip", "k0"));
+  auto free = build_from_text(block_case(30.0, "free_slip", "k0"), "block.yaml");
   const double a = sliding_acceleration(*free, 0.05, 0.2);
   EXPECT_NEAR(a, kG * 0.5, 0.02 * kG * 0.5);
   std::printf("free slip at 30 deg: %.4f m/s^2 (g sin beta %.4f)\n", a, kG * 0.5);
 }
 
 TEST(SoilWall, NoSlipHoldsTheBlock) {
-  auto fixed = build(block_case(30.0, "no_slip", "k0"));
+  auto fixed = build_from_text(block_case(30.0, "no_slip", "k0"), "block.yaml");
   EXPECT_LT(std::fabs(sliding_acceleration(*fixed, 0.05, 0.2)), 0.01 * kG * 0.5);
 }
 
@@ -121,7 +118,7 @@ TEST(SoilWall, NoSlipHoldsTheBlock) {
 // gravity stays put: the old free-slip wall (the soil's shear copied, the wall moving with each
 // particle along it) did work on the soil: 2.2 mm at 0.04 s, 1.7 m at 0.06 s.
 TEST(SoilWall, StressFreeColumnBetweenFreeSlipWallsStands) {
-  auto cs = build(R"(name: column
+  auto cs = build_from_text(R"(name: column
 particles: {dx: 0.01}
 gravity: [1.0e-4, -1.0e-4]
 time: {end: 0.05}
@@ -134,7 +131,8 @@ walls:
   - {name: base, holds: [soil], slip: free_slip, block: {min: [-0.03, -0.03], max: [0.09, 0.0], normal: [0, 1]}}
   - {name: left, holds: [soil], slip: free_slip, block: {min: [-0.03, 0.0], max: [0.0, 0.33], normal: [1, 0]}}
   - {name: right, holds: [soil], slip: free_slip, block: {min: [0.06, 0.0], max: [0.09, 0.33], normal: [-1, 0]}}
-)");
+)",
+                            "block.yaml");
   auto& w = cs->sim.world;
   while (w.t < 0.05) cs->sim.step();
   const auto& L = w.layers[w.layer_index("soil")];

@@ -8,8 +8,10 @@
 #include "apps/case/case_builder.hpp"
 #include "boundaries/surface_traction.hpp"
 #include "phases/water/water_phase.hpp"
+#include "tests/case_runner.hpp"
 
 using namespace geosph;
+using testing_support::build_from_text;
 
 namespace {
 std::string column(const std::string& load) {
@@ -28,12 +30,6 @@ loads:
          "\n";
 }
 
-std::unique_ptr<Case<2>> build(const std::string& text) {
-  auto cs = build_case<2>(Config::load_string(text, "column.yaml"), builtin_registries<2>());
-  cs->sim.initialize();
-  return cs;
-}
-
 // Sum of m a over the soil: at rest and stress-free it is the load alone.
 Vec<2> total_force(const Case<2>& cs) {
   const auto& L = cs.sim.world.layers[cs.sim.world.layer_index("soil")];
@@ -44,9 +40,11 @@ Vec<2> total_force(const Case<2>& cs) {
 }  // namespace
 
 TEST(SurfaceTraction, PassesTheWholeLoadOnTheTopRow) {
-  auto cs = build(column(
-      "{name: plate, model: surface_traction, layer: soil, face: {min: [0, 0.2], max: [0.06, "
-      "0.2]}, traction: [0, -10000]}"));
+  auto cs = build_from_text(
+      column(
+          "{name: plate, model: surface_traction, layer: soil, face: {min: [0, 0.2], max: [0.06, "
+          "0.2]}, traction: [0, -10000]}"),
+      "column.yaml");
   const Vec<2> f = total_force(*cs);
   EXPECT_NEAR(f[1], -10000.0 * 0.06, 1e-9 * 600.0);
   EXPECT_NEAR(f[0], 0.0, 1e-9 * 600.0);
@@ -64,9 +62,11 @@ TEST(SurfaceTraction, PassesTheWholeLoadOnTheTopRow) {
 
 TEST(SurfaceTraction, ShareFollowsTheFaceNotTheRowCount) {
   // A face over half the top: three particles share 0.03 m.
-  auto cs = build(column(
-      "{name: plate, model: surface_traction, layer: soil, face: {min: [0.0, 0.2], max: [0.03, "
-      "0.2]}, traction: [2000, -10000]}"));
+  auto cs = build_from_text(
+      column(
+          "{name: plate, model: surface_traction, layer: soil, face: {min: [0.0, 0.2], max: [0.03, "
+          "0.2]}, traction: [2000, -10000]}"),
+      "column.yaml");
   const Vec<2> f = total_force(*cs);
   EXPECT_NEAR(f[1], -10000.0 * 0.03, 1e-9 * 300.0);
   EXPECT_NEAR(f[0], 2000.0 * 0.03, 1e-9 * 300.0);
@@ -84,7 +84,7 @@ TEST(SurfaceTraction, RampsFromZero) {
 TEST(SurfaceTraction, BadFacesAreErrors) {
   const auto message = [](const std::string& load) {
     try {
-      build(column(load));
+      build_from_text(column(load), "column.yaml");
     } catch (const ConfigError& e) {
       return std::string(e.what());
     }

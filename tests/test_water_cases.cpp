@@ -11,7 +11,7 @@
 using namespace geosph;
 
 namespace {
-CaseOutcome run(const std::string& rel, std::vector<std::string> overrides) {
+CaseOutcome run_water_case(const std::string& rel, std::vector<std::string> overrides) {
   CaseRequest rq;
   rq.file = std::string(GEOSPH_SOURCE_DIR) + "/cases/" + rel;
   rq.overrides = std::move(overrides);
@@ -47,7 +47,8 @@ double max_between(const ProbeSeries& s, const std::string& probe, double t0, do
 
 // REFERENCES 2: L2 < 2 % after settling, no drift over 10 s, density variation < 1 %, no leak.
 TEST(HydrostaticTank, PressureProfileStaysHydrostaticFor10Seconds) {
-  const auto out = run("hydrostatic/hydrostatic.yaml", {"particles.dx=0.05"});  // H/dx = 20
+  const auto out =
+      run_water_case("hydrostatic/hydrostatic.yaml", {"particles.dx=0.05"});  // H/dx = 20
   const auto& s = out.report.series;
   ASSERT_NEAR(s.t.back(), 10.0, 1e-3);
   EXPECT_LT(max_between(s, "pressure_l2_error", 2.0, 10.0), 0.02);
@@ -61,8 +62,8 @@ TEST(HydrostaticTank, PressureProfileStaysHydrostaticFor10Seconds) {
 }
 
 TEST(HydrostaticTank, ThreeDimensionalTankToo) {
-  const auto out =
-      run("hydrostatic_3d/hydrostatic_3d.yaml", {"particles.dx=0.0333333333333", "time.end=2"});
+  const auto out = run_water_case("hydrostatic_3d/hydrostatic_3d.yaml",
+                                  {"particles.dx=0.0333333333333", "time.end=2"});
   const auto& s = out.report.series;
   EXPECT_LT(max_between(s, "pressure_l2_error", 1.0, 2.0), 0.02);
   EXPECT_LT(max_between(s, "density_variation", 0.0, 2.0), 0.01);
@@ -73,7 +74,7 @@ TEST(HydrostaticTank, ThreeDimensionalTankToo) {
 // the release pass): the water stays in the tank, its volume kept.
 TEST(HydrostaticTank, ThreeDimensionalFewSteps) {
   const auto out =
-      run("hydrostatic_3d/hydrostatic_3d.yaml", {"particles.dx=0.05", "time.end=0.05"});
+      run_water_case("hydrostatic_3d/hydrostatic_3d.yaml", {"particles.dx=0.05", "time.end=0.05"});
   EXPECT_EQ(out.results.at("escaped"), 0.0);
   EXPECT_LT(std::fabs(out.results.at("volume_error")), 0.005);
   EXPECT_GT(out.report.steps, 10u);
@@ -85,8 +86,9 @@ class DamBreak : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(DamBreak, FrontStaysBelowRitterAndMassIsKept) {
   // H/dx = 24: a = 0.5 m must be a whole number of spacings, so 25 is not possible.
-  const auto out = run("dam_break/dam_break.yaml", {"particles.dx=0.0416666666667", "time.end=0.6",
-                                                    std::string("time.scheme=") + GetParam()});
+  const auto out = run_water_case(
+      "dam_break/dam_break.yaml",
+      {"particles.dx=0.0416666666667", "time.end=0.6", std::string("time.scheme=") + GetParam()});
   const auto& s = out.report.series;
   const double time_scale = std::sqrt(2 * 9.81 / 0.5);
   for (std::size_t k = 0; k < s.t.size(); ++k) {
@@ -107,7 +109,7 @@ INSTANTIATE_TEST_SUITE_P(TimeSchemes, DamBreak, ::testing::Values("verlet", "sym
 // gives 12.3 % (and 13.7 % at H/dx = 100): a recorded red in docs/VALIDATION.md, run on demand
 // with --gtest_also_run_disabled_tests until the physics closes the gap.
 TEST(DamBreakFull, DISABLED_MartinMoyceFrontWithinTenPercentAtH50) {
-  const auto out = run("dam_break/dam_break.yaml", {"time.end=0.5"});
+  const auto out = run_water_case("dam_break/dam_break.yaml", {"time.end=0.5"});
   EXPECT_LT(out.results.at("front_rms_T_below_3"), 0.10);
 }
 
@@ -116,7 +118,8 @@ TEST(DamBreakFull, DISABLED_MartinMoyceFrontWithinTenPercentAtH50) {
 // and no particle crosses the pile.
 TEST(SheetPile, TwoLayerWallLevelsAgreeAtTheMassConservationLevel) {
   const double dx = 0.04;
-  const auto out = run("sheet_pile/sheet_pile.yaml", {"particles.dx=0.04", "time.end=10"});
+  const auto out =
+      run_water_case("sheet_pile/sheet_pile.yaml", {"particles.dx=0.04", "time.end=10"});
   const auto& r = out.results;
   EXPECT_LT(std::fabs(r.at("level_difference")), dx);
   const double expected = (0.98 * 0.8 + 0.98 * 0.4) / (0.98 + 0.98);
@@ -146,18 +149,19 @@ TEST(NarrowLeg, HydrostaticWhereverTheRowsSitAgainstTheWalls) {
       }
     return sum / n;
   };
-  EXPECT_NEAR(ratio(run("narrow_leg/narrow_leg.yaml", {})), 1.0, 0.02);
-  const auto coarse = run("narrow_leg/narrow_leg.yaml",
-                          {"walls.0.refinement=1", "walls.1.refinement=1", "walls.2.refinement=1"});
+  EXPECT_NEAR(ratio(run_water_case("narrow_leg/narrow_leg.yaml", {})), 1.0, 0.02);
+  const auto coarse =
+      run_water_case("narrow_leg/narrow_leg.yaml",
+                     {"walls.0.refinement=1", "walls.1.refinement=1", "walls.2.refinement=1"});
   EXPECT_GT(std::fabs(ratio(coarse) - 1.0), 0.03);
 }
 
 // Monaghan (1994) repulsive walls alone hold still water: no particle escapes, no volume lost.
 // (Their pressure field is poor next to the wall: no particles fill the kernel there.)
 TEST(RepulsiveWall, HoldsStillWater) {
-  const auto out =
-      run("hydrostatic/hydrostatic.yaml",
-          {"particles.dx=0.05", "time.end=3", "walls.0.model=repulsive", "walls.0.strength=50"});
+  const auto out = run_water_case(
+      "hydrostatic/hydrostatic.yaml",
+      {"particles.dx=0.05", "time.end=3", "walls.0.model=repulsive", "walls.0.strength=50"});
   EXPECT_EQ(max_between(out.report.series, "escaped", 0.0, 3.0), 0.0);
   EXPECT_LT(std::fabs(out.results.at("volume_error")), 0.005);
   EXPECT_GT(out.results.at("level"), 0.9);  // it stands, it did not drain or splash out
