@@ -17,7 +17,10 @@ function(geosph_tests name label)
   target_link_libraries(${name} PRIVATE geosph_case GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE GEOSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES UNITY_BUILD ${GEOSPH_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE 6)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
+  # Waiting threads sleep (as the CLI's do unless told otherwise): ctest -j2 runs two-thread
+  # tests side by side, and spinning threads starve each other.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${label} ENVIRONMENT OMP_WAIT_POLICY=passive)
 endfunction()
 
 # Faults injected into a run's writes by a preloaded library (tests/fault/fault_injection.c).

@@ -2,10 +2,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "apps/case/strength_reduction.hpp"
 #include "constitutive/soil/drucker_prager.hpp"
+#include "tests/case_runner.hpp"
+#include "tests/output_files.hpp"
 
 using namespace geosph;
 
@@ -78,4 +84,35 @@ TEST(StrengthReduction, KeysAreChecked) {
   EXPECT_EQ(ok.layer, "soil");
   e = error("strength_reduction: {factors: {from: 1.0, to: 1.5}, probe: crest, layer: rock}\n");
   EXPECT_NE(e.find("no soil layer named 'rock'"), std::string::npos) << e;
+}
+
+// The sweep itself on the dry slope, coarse and short (its factor of safety is checked in
+// tests/test_soil_cases.cpp): the factors in order, each run in a folder of its own and a row of
+// strength_reduction.csv, stopping at the first that fails (SRF 1 moves 0.07 mm over the last
+// quarter, SRF 2 0.12 m), whose results are kept.
+TEST(StrengthReduction, SweepStopsAtTheFirstFactorThatFails) {
+  const auto r = testing_support::run_shipped_case(
+      "slope_dry/slope_dry.yaml",
+      {"particles.dx=1.0", "time.end=1.5", "strength_reduction.factors.from=1.0",
+       "strength_reduction.factors.to=3.0", "strength_reduction.factors.step=1.0"},
+      "strength_reduction_sweep");
+  const std::filesystem::path out = r.out_dir;
+  std::istringstream csv(testing_support::read_text(out / "strength_reduction.csv"));
+  std::string line;
+  std::vector<std::string> rows;
+  while (std::getline(csv, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0], "srf,cohesion,friction_angle,displacement,growth,failed");
+  EXPECT_EQ(rows[1].substr(0, 14), "1.00,10000,20,");
+  EXPECT_EQ(rows[1].back(), '0');
+  EXPECT_EQ(rows[2].substr(0, 10), "2.00,5000,");
+  EXPECT_EQ(rows[2].back(), '1');
+  EXPECT_DOUBLE_EQ(r.results.at("factor_of_safety"), 2.0);
+  EXPECT_GT(r.results.at("at_factor_of_safety.max_displacement"), 0.1);
+  EXPECT_TRUE(std::filesystem::exists(out / "srf_1.00" / "summary.json"));
+  EXPECT_TRUE(std::filesystem::exists(out / "srf_2.00" / "summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(out / "srf_3.00"));
+  EXPECT_NE(
+      testing_support::read_text(out / "summary.json").find("\"mode\": \"strength_reduction\""),
+      std::string::npos);
 }
