@@ -266,9 +266,9 @@ TEST(CommandLine, BenchPrintsOneLinePerThreadCount) {
   std::vector<std::string> rows;
   for (std::string line; std::getline(lines, line);) rows.push_back(line);
   ASSERT_EQ(rows.size(), 2u) << read_text(log);
-  for (const char* key :
-       {"\"particles\": ", "\"steps\": 3", "\"particle_steps_per_second\": ", "\"ns_per_pair\": ",
-        "\"bytes_per_particle\": ", "\"repeats\": 2", "\"speedup_over_first\": "})
+  for (const char* key : {"\"particles\": ", "\"steps\": 3", "\"particle_steps_per_second\": ",
+                          "\"moving_particle_steps_per_second\": ", "\"ns_per_pair\": ",
+                          "\"bytes_per_particle\": ", "\"repeats\": 2", "\"speedup_over_first\": "})
     for (const auto& row : rows)
       EXPECT_NE(row.find(key), std::string::npos) << key << " in " << row;
   EXPECT_NE(rows[0].find("\"threads\": 1"), std::string::npos);

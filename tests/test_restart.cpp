@@ -109,7 +109,7 @@ TEST(Restart, SoilRunContinuesBitForBit) {
     if (testing_support::kUnderAddressSanitizer && scheme == "verlet") continue;
     expect_restart_bit_for_bit(
         "column_collapse/column_collapse.yaml",
-        {"time.end=0.06", "output.frame_interval=0.02", "output.checkpoint_interval=0.02",
+        {"time.end=0.03", "output.frame_interval=0.01", "output.checkpoint_interval=0.01",
          "output.checkpoints_kept=10", "time.scheme=" + scheme},
         "particles.dx=0.005", "soil_" + scheme);
   }

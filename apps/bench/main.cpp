@@ -1,6 +1,7 @@
 // geosph-bench: runs a case for a fixed number of steps with no output and prints one JSON line:
-// particles, steps, wall seconds, particle-steps per second (per core too), neighbours per
-// particle, ns per pair interaction and peak RSS; one line per thread count when given several.
+// particles, steps, wall seconds, particle-steps per second (all particles and the moving ones,
+// per core too), neighbours per particle, ns per pair interaction and peak RSS; one line per
+// thread count when given several.
 #include <omp.h>
 #include <sys/resource.h>
 
@@ -122,18 +123,24 @@ int main(int argc, char** argv) {
     for (std::size_t k = 0; k < threads.size(); ++k) {
       const Run& b = best[k];
       const double pps = b.particles * steps / b.wall;
+      // Moving (fluid and soil) particles only: the fair figure against a code whose walls are
+      // fewer rows.
+      const double mpps = b.moving * steps / b.wall;
       std::string runs;
       for (double w : walls[k]) runs += (runs.empty() ? "" : ", ") + std::to_string(w);
       std::printf(
           "{\"case\": \"%s\", \"particles\": %.0f, \"moving_particles\": %.0f, \"threads\": %d, "
           "\"steps\": %d, \"wall_seconds\": %.3f, \"setup_seconds\": %.3f, "
           "\"particle_steps_per_second\": %.4g, \"particle_steps_per_second_per_core\": %.4g, "
+          "\"moving_particle_steps_per_second\": %.4g, "
+          "\"moving_particle_steps_per_second_per_core\": %.4g, "
           "\"neighbours_per_particle\": %.2f, \"ns_per_pair\": %.3f, \"peak_rss_mb\": %.1f, "
           "\"bytes_per_particle\": %.0f, \"t\": %.5g, \"repeats\": %d, \"wall_seconds_runs\": "
           "[%s], "
           "\"speedup_over_first\": %.3f, \"omp_wait_policy\": \"%s\"}\n",
           b.name.c_str(), b.particles, b.moving, threads[k], steps, b.wall, b.setup, pps,
-          pps / threads[k], pairs / b.moving, b.wall * 1e9 / (pairs * steps), ru.ru_maxrss / 1024.0,
+          pps / threads[k], mpps, mpps / threads[k], pairs / b.moving,
+          b.wall * 1e9 / (pairs * steps), ru.ru_maxrss / 1024.0,
           ru.ru_maxrss * 1024.0 / b.particles, b.t, repeat, runs.c_str(), best[0].wall / b.wall,
           geosph::wait_policy().c_str());
     }
