@@ -44,7 +44,7 @@ if(GEOSPH_NATIVE)
 endif()
 
 # Precompiled headers: the standard library, Eigen and yaml-cpp are parsed once a build, not once
-# a translation unit (about 2.6 s of each unit's 3.6 s floor at -O2). The tests add GoogleTest.
+# a translation unit (2-3 s less a unit, at -O2 and under the sanitizers). The tests add GoogleTest.
 option(GEOSPH_PCH "Precompile the standard library, Eigen, yaml-cpp and GoogleTest headers" ON)
 set(GEOSPH_PCH_HEADERS <algorithm> <array> <cmath> <cstdio> <filesystem> <fstream> <functional>
   <map> <memory> <numbers> <optional> <set> <sstream> <stdexcept> <string> <utility> <variant>
@@ -152,6 +152,8 @@ if(GEOSPH_FUZZ)
   set_tests_properties(fuzz_case_loader PROPERTIES LABELS fuzz TIMEOUT 900)
 endif()
 
+# Every target built with the project's flags reuses the one precompiled header (the plugin
+# modules, position-independent, do not).
 foreach(target geosph_core geosph_io geosph_constitutive geosph_phases geosph_boundaries
                geosph_loader geosph_case geosph geosph-bench geosph-micro fuzz_case_loader)
   if(TARGET ${target})
