@@ -76,7 +76,7 @@ class Reservoir final : public FlowBoundary<D> {
         top_index[c] = i;
       }
     }
-    const double level = level_among(w, near_);
+    const double level = level_among(w, near_, surface_);
     // In particles: add while more than half a particle short, remove while more than half over.
     const double deficit = (target_.at(w.t) - level) * area_ / particle_volume_;
     std::vector<std::size_t> order(columns_);
@@ -88,8 +88,12 @@ class Reservoir final : public FlowBoundary<D> {
                        [&](std::size_t a, std::size_t b) { return top[a] < top[b]; });
       const Vec<D> v = volume > 0.0 ? Vec<D>(momentum / volume) : Vec<D>::Zero();
       for (std::size_t k = 0; k < n; ++k) {
+        // On the column's top particle; but where that lies deep under the column's free
+        // surface (its water has drifted a little over its edge, against a wall, leaving a
+        // particle low down), half a spacing over the surface, not inside the water.
         Vec<D> x = column_centre(order[k]);
-        x[D - 1] = top[order[k]] + dx_;
+        const double on_top = top[order[k]] + dx_, surface = surface_[order[k]];
+        x[D - 1] = on_top < surface - 0.5 * dx_ ? surface + 0.5 * dx_ : on_top;
         if (x[D - 1] > hi_[D - 1]) {
           std::ostringstream os;
           os << "reservoir '" << name_ << "' at t = " << w.t << " s: its zone is full up to "
@@ -147,8 +151,11 @@ class Reservoir final : public FlowBoundary<D> {
     }
     return x;
   }
-  // The free surface averaged over the zone's columns, from the particles `among`.
-  double level_among(const World<D>& w, const std::vector<std::size_t>& among) const {
+  // The free surface averaged over the zone's columns, from the particles `among`; each
+  // column's into `surface`.
+  double level_among(const World<D>& w, const std::vector<std::size_t>& among,
+                     std::vector<double>& surface) const {
+    surface.resize(columns_);
     return std::visit(
         [&](const auto& kernel) {
           double sum = 0.0;
@@ -156,7 +163,8 @@ class Reservoir final : public FlowBoundary<D> {
             const Vec<D> x = column_centre(c);
             const double z = free_surface_height<D>(w.layers[layer_], &among, kernel,
                                                     x.template head<D - 1>(), dx_);
-            sum += std::isnan(z) ? lo_[D - 1] : z;
+            surface[c] = std::isnan(z) ? lo_[D - 1] : z;
+            sum += surface[c];
           }
           return sum / static_cast<double>(columns_);
         },
@@ -172,6 +180,7 @@ class Reservoir final : public FlowBoundary<D> {
   std::size_t columns_ = 1;
   double let_in_ = 0.0, let_out_ = 0.0;
   std::vector<std::size_t> near_;  // a step's scratch
+  std::vector<double> surface_;    // each column's free surface, a step's scratch
 };
 
 }  // namespace geosph

@@ -100,3 +100,27 @@ TEST(Reservoir, RefusesWhatItCannotHold) {
       "level: 0.3}",
       "sand");
 }
+
+// A column of the zone that water has drifted out of, over its edge (against a wall, say): the
+// water it adds there goes on top of the water beside it, not at the zone's bottom inside it.
+TEST(Reservoir, AddsAboveTheWaterBesideAnEmptiedColumn) {
+  auto cs = build_from_text(
+      tank("{name: tank_level, model: reservoir, layer: water, zone: {min: [0.011, 0.02], max: "
+           "[0.191, 0.7]}, level: 0.36}"),
+      "tank.yaml");
+  auto& w = cs->sim.world;
+  auto& L = w.layers[w.layer_index("water")];
+  // The zone's first column spans x 0.011-0.031: move its particles (x = 0.03) just past it.
+  for (std::size_t i = 0; i < L.owned(); ++i)
+    if (std::fabs(L.x[i][0] - 0.03) < 1e-9) L.x[i][0] = 0.0312;
+  Reservoir<2>* res = nullptr;
+  for (auto& c : cs->sim.components)
+    if (c->name() == "tank_level") res = dynamic_cast<Reservoir<2>*>(c.get());
+  ASSERT_NE(res, nullptr);
+  ParticleChanges<2> ch;
+  ch.reset(w.layers.size());
+  res->exchange(w, ch);
+  const auto& added = ch.additions(w.layer_index("water"));
+  ASSERT_EQ(added.size(), 9u);  // 0.06 m short over 9 columns: one each
+  for (const auto& p : added) EXPECT_GT(p.x[1], 0.3) << "at x = " << p.x[0];
+}
