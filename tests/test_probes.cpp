@@ -71,6 +71,25 @@ TEST(Probes, FieldMeanIsVolumeWeighted) {
   EXPECT_EQ(none.sample(w), 0.0);
 }
 
+// A geostatic block: sigma_yy = -10 (0.5 - y) kPa/m, sigma_xy = 3 Pa; the mean over the top
+// 0.2 m is the stress at its middle depth.
+TEST(Probes, StressMeanOfOneComponentOverABox) {
+  auto w = slid_block(45.0, 0.3);
+  auto& L = w.layers[0];
+  L.add_tensor("stress");
+  for (std::size_t i = 0; i < L.size(); ++i) {
+    Mat3 s = Mat3::Zero();
+    s(1, 1) = -10e3 * (0.5 - L.x[i][1]);
+    s(0, 1) = s(1, 0) = 3.0;
+    L.tensor("stress")[i] = s;
+  }
+  const Vec<2> lo(0.0, 0.3), hi(0.2, 0.5);
+  StressMeanProbe<2> vertical("s", 0, 1, 1, lo, hi);
+  EXPECT_NEAR(vertical.sample(w), -10e3 * 0.1, 1e-9);
+  StressMeanProbe<2> shear("s", 0, 0, 1, lo, hi);
+  EXPECT_NEAR(shear.sample(w), 3.0, 1e-12);
+}
+
 TEST(Probes, FieldMaximumOverABox) {
   const auto w = slid_block(45.0, 0.3);
   const Vec<2> inf = Vec<2>::Constant(std::numeric_limits<double>::infinity());

@@ -318,6 +318,33 @@ class FieldMeanProbe final : public Probe<D> {
   Vec<D> lo_, hi_;
 };
 
+// Volume-weighted mean of one component of a layer's stress tensor over a box (a soil's
+// effective stress: the vertical one on Terzaghi's prism beside a sheet pile), Pa, tension
+// positive.
+template <int D>
+class StressMeanProbe final : public Probe<D> {
+ public:
+  StressMeanProbe(std::string name, std::size_t layer, int row, int column, Vec<D> lo, Vec<D> hi)
+      : Probe<D>(std::move(name)), layer_(layer), row_(row), column_(column), lo_(lo), hi_(hi) {}
+  double sample(const World<D>& w) const override {
+    const auto& L = w.layers[layer_];
+    const auto& stress = L.tensor("stress");
+    double sum = 0.0, volume = 0.0;
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      if (!inside_box<D>(L.x[i], lo_, hi_)) continue;
+      const double v = L.m[i] / L.rho[i];
+      sum += v * stress[i](row_, column_);
+      volume += v;
+    }
+    return volume > 0.0 ? sum / volume : 0.0;
+  }
+
+ private:
+  std::size_t layer_;
+  int row_, column_;
+  Vec<D> lo_, hi_;
+};
+
 // Darcy flux of a fluid layer through a box along the vertical axis (upward positive), m/s:
 // q = sum V_i n_i (v_i - v_s) / sum V_i over the layer's particles in the box, V = m / rho the
 // mixture volume, n the porosity where the layer carries it (1 otherwise), v_s the

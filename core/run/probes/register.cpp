@@ -255,6 +255,28 @@ void register_probes(ProbeRegistry<D>& r) {
       field_in_box_params("pore_pressure"),
       "volume-weighted mean (m / rho) of a scalar field over a layer or a box of it");
   r.add(
+      "stress_mean",
+      [](const Config& c, const World<D>& w) -> Ptr {
+        const auto layer = probe_layer(c, w);
+        if (!w.layers[layer].has_tensor("stress"))
+          c.fail("layer", "layer '" + c.string("layer") + "' carries no stress (a soil layer does)");
+        const std::string vertical = D == 2 ? "yy" : "zz";
+        const std::string component = c.string("component", vertical);
+        const std::string axes = D == 2 ? "xy" : "xyz";
+        const auto row = axes.find(component.empty() ? '?' : component[0]);
+        const auto column = axes.find(component.size() == 2 ? component[1] : '?');
+        if (component.size() != 2 || row == std::string::npos || column == std::string::npos)
+          c.fail("component", "a stress component is two axes of " + axes + " ('" + vertical +
+                                  "', 'xy', ...), not '" + component + "'");
+        const auto [lo, hi] = optional_box<D>(c);
+        return std::make_unique<StressMeanProbe<D>>(c.string("name"), layer, static_cast<int>(row),
+                                                    static_cast<int>(column), lo, hi);
+      },
+      with_optional_box({ParamSpec::word("component", "two axes: xx, yy, xy, ... (zz in 3D)",
+                                         "the vertical normal stress (yy in 2D, zz in 3D)")}),
+      "volume-weighted mean of a stress component of a soil layer over a box (its effective "
+      "stress), Pa, tension positive");
+  r.add(
       "darcy_flux",
       [](const Config& c, const World<D>& w) -> Ptr {
         const auto layer = probe_layer(c, w);
