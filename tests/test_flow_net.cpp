@@ -68,8 +68,10 @@ TEST(FlowNet, UpstreamOnTheLeftIsTheMirrorImage) {
   auto left = heave_flume();
   left.upstream_on_right = false;
   left.pile_x = 0.1;  // the mirror of a pile at -0.1 with the upstream side on the right
+  left.pile_thickness = 0.01;
   auto right = heave_flume();
   right.pile_x = -0.1;
+  right.pile_thickness = 0.01;
   const auto a = solve_flow_net(left, 0.005), b = solve_flow_net(right, 0.005);
   EXPECT_NEAR(a.prism_head, b.prism_head, 1e-9);
   EXPECT_NEAR(a.exit_gradient, b.exit_gradient, 1e-9);
@@ -82,6 +84,25 @@ TEST(FlowNet, UpstreamOnTheLeftIsTheMirrorImage) {
         ASSERT_NEAR(ha, hb, 1e-9);
       }
     }
+}
+
+// A pile 10 mm thick (an SPH pile of two particle rows at dx = 5 mm): the water's path round it
+// is longer, so less head reaches the prism (0.209 against 0.240 dH) and the critical head
+// rises to 0.204 m; without the tip of a thin sheet, the solve converges faster.
+TEST(FlowNet, AThickPileLengthensThePath) {
+  auto thick = heave_flume();
+  thick.pile_thickness = 0.01;
+  const auto a = solve_flow_net(thick, 0.0025), b = solve_flow_net(thick, 0.00125);
+  EXPECT_NEAR(b.prism_head, 0.2100, 0.002);
+  EXPECT_NEAR(b.critical_head_by_prism(1.0725), 0.204, 0.002);
+  EXPECT_LT(std::fabs(a.prism_head - b.prism_head), 0.01 * b.prism_head);
+  EXPECT_LT(b.prism_head, solve_flow_net(heave_flume(), 0.00125).prism_head - 0.02);
+  // The cells under the pile carry the flow; none above its tip.
+  const double x_mid = 0.0, y_above = 0.05;
+  const auto i = static_cast<std::size_t>((x_mid - thick.left) / b.spacing);
+  const auto j = static_cast<std::size_t>(y_above / b.spacing);
+  EXPECT_TRUE(std::isnan(b.head[j * b.columns + i]));
+  EXPECT_FALSE(std::isnan(b.head[5 * b.columns + i]));
 }
 
 TEST(FlowNet, CsvListsTheSoilCells) {

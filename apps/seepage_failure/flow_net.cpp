@@ -32,17 +32,20 @@ FlumeSection upstream_right(FlumeSection s) {
 }
 
 // The grid's soil cells and their faces: five-point finite volumes, unit conductance between
-// neighbours, twice that (half a cell) to a held surface head.
+// neighbours, twice that (half a cell) to a held surface head. The pile takes columns
+// [pile, pile_end) above its tip (none for a thin sheet, which shuts the faces at `pile`).
 struct Grid {
-  std::size_t nx = 0, ny = 0, pile = 0, tip = 0, top_down = 0, top_up = 0;
+  std::size_t nx = 0, ny = 0, pile = 0, pile_end = 0, tip = 0, top_down = 0, top_up = 0;
   double upstream_head = 1.0;
 
-  std::size_t top(std::size_t i) const { return i >= pile ? top_up : top_down; }
+  std::size_t top(std::size_t i) const {
+    return i < pile ? top_down : (i < pile_end ? tip : top_up);
+  }
   bool soil(std::size_t i, std::size_t j) const { return j < top(i); }
   std::size_t at(std::size_t i, std::size_t j) const { return j * nx + i; }
-  // The face between columns i - 1 and i in row j: shut by the pile above its tip.
+  // The face between columns i - 1 and i in row j: between soil cells, not through the pile.
   bool open_left(std::size_t i, std::size_t j) const {
-    return i > 0 && soil(i - 1, j) && !(i == pile && j >= tip);
+    return i > 0 && soil(i - 1, j) && soil(i, j) && !(i == pile && j >= tip);
   }
 
   // y = A h over the soil cells (zero elsewhere); the held surfaces' heads go to the right side.
@@ -56,17 +59,21 @@ struct Grid {
         if (i + 1 < nx && open_left(i + 1, j)) sum += hc - h[at(i + 1, j)];
         if (j > 0) sum += hc - h[at(i, j - 1)];
         if (j + 1 < top(i)) sum += hc - h[at(i, j + 1)];
-        if (j + 1 == top(i)) sum += 2.0 * hc;
+        if (held(i, j)) sum += 2.0 * hc;
         y[at(i, j)] = sum;
       }
   }
   double diagonal(std::size_t i, std::size_t j) const {
-    double d = (j > 0 ? 1.0 : 0.0) + (j + 1 < top(i) ? 1.0 : 2.0);
+    double d = (j > 0 ? 1.0 : 0.0) + (j + 1 < top(i) ? 1.0 : 0.0) + (held(i, j) ? 2.0 : 0.0);
     if (open_left(i, j)) d += 1.0;
     if (i + 1 < nx && open_left(i + 1, j)) d += 1.0;
     return d;
   }
-  double surface_head(std::size_t i) const { return i >= pile ? upstream_head : 0.0; }
+  // The cell under a held soil surface (not under the pile's tip).
+  bool held(std::size_t i, std::size_t j) const {
+    return j + 1 == top(i) && (i < pile || i >= pile_end);
+  }
+  double surface_head(std::size_t i) const { return i >= pile_end ? upstream_head : 0.0; }
 };
 
 double dot(const std::vector<double>& a, const std::vector<double>& b) {
@@ -83,7 +90,7 @@ int conjugate_gradients(const Grid& g, std::vector<double>& h, double& relative_
   for (std::size_t j = 0; j < g.ny; ++j)
     for (std::size_t i = 0; i < g.nx; ++i) {
       if (!g.soil(i, j)) continue;
-      if (j + 1 == g.top(i)) b[g.at(i, j)] = 2.0 * g.surface_head(i);
+      if (g.held(i, j)) b[g.at(i, j)] = 2.0 * g.surface_head(i);
       inv_d[g.at(i, j)] = 1.0 / g.diagonal(i, j);
     }
   g.apply(h, q);
@@ -114,8 +121,12 @@ FlowNet solve_flow_net(const FlumeSection& given, double spacing) {
   const FlumeSection s = upstream_right(given);
   Grid g;
   g.nx = cells(s.right - s.left, spacing, "the flume's width");
-  g.pile = cells(s.pile_x - s.left, spacing, "the pile's distance from the downstream wall");
-  if (g.pile >= g.nx) throw std::invalid_argument("flow net: the pile is not inside the flume");
+  const double face = s.pile_x - 0.5 * s.pile_thickness;  // the pile's downstream face
+  g.pile = cells(face - s.left, spacing, "the pile's distance from the downstream wall");
+  g.pile_end = g.pile;
+  if (s.pile_thickness > 0.0)
+    g.pile_end += cells(s.pile_thickness, spacing, "the pile's thickness");
+  if (g.pile_end >= g.nx) throw std::invalid_argument("flow net: the pile is not inside the flume");
   g.tip = cells(s.pile_tip - s.base, spacing, "the pile tip's height above the base");
   g.top_down = cells(s.downstream_surface - s.base, spacing, "the downstream soil's depth");
   g.top_up = cells(s.upstream_surface - s.base, spacing, "the upstream soil's depth");
@@ -138,7 +149,7 @@ FlowNet solve_flow_net(const FlumeSection& given, double spacing) {
   double sum = 0.0, width = 0.0;
   for (std::size_t i = 0; i < g.pile; ++i) {
     const double x0 = s.left + static_cast<double>(i) * spacing, x1 = x0 + spacing;
-    const double overlap = std::min(x1, s.pile_x) - std::max(x0, s.pile_x - 0.5 * D);
+    const double overlap = std::min(x1, face) - std::max(x0, face - 0.5 * D);
     if (overlap <= 0.0) continue;
     sum += overlap * 0.5 * (h[g.at(i, g.tip - 1)] + h[g.at(i, g.tip)]);
     width += overlap;
@@ -149,8 +160,13 @@ FlowNet solve_flow_net(const FlumeSection& given, double spacing) {
   const double d1 = 0.5 * spacing, d2 = 1.5 * spacing;
   const double h1 = h[g.at(g.pile - 1, g.top_down - 1)], h2 = h[g.at(g.pile - 1, g.top_down - 2)];
   net.exit_gradient = D * (h1 * d2 * d2 - h2 * d1 * d1) / (d1 * d2 * (d2 - d1));
-  net.tip_head = 0.25 * (h[g.at(g.pile - 1, g.tip - 1)] + h[g.at(g.pile, g.tip - 1)] +
-                         h[g.at(g.pile - 1, g.tip)] + h[g.at(g.pile, g.tip)]);
+  if (g.pile_end == g.pile) {
+    net.tip_head = 0.25 * (h[g.at(g.pile - 1, g.tip - 1)] + h[g.at(g.pile, g.tip - 1)] +
+                           h[g.at(g.pile - 1, g.tip)] + h[g.at(g.pile, g.tip)]);
+  } else {  // the row under the pile, at its middle (one cell, or the mean of two)
+    const std::size_t a = (g.pile + g.pile_end - 1) / 2, b = (g.pile + g.pile_end) / 2;
+    net.tip_head = 0.5 * (h[g.at(a, g.tip - 1)] + h[g.at(b, g.tip - 1)]);
+  }
 
   net.head.assign(g.nx * g.ny, std::numeric_limits<double>::quiet_NaN());
   for (std::size_t j = 0; j < g.ny; ++j)

@@ -15,8 +15,9 @@ namespace geosph {
 struct FlumeSection {
   double left = 0.0, right = 0.0;  // side walls
   double base = 0.0;               // impermeable base
-  double pile_x = 0.0;             // the pile (zero thickness), impermeable from its tip up
+  double pile_x = 0.0;             // the pile's centre line, impermeable from its tip up
   double pile_tip = 0.0;
+  double pile_thickness = 0.0;                              // a thin sheet by default
   double upstream_surface = 0.0, downstream_surface = 0.0;  // soil surfaces, held heads
   bool upstream_on_right = true;                            // the upstream side is x > pile_x
   double embedment() const { return downstream_surface - pile_tip; }  // D
@@ -31,7 +32,7 @@ struct FlowNet {
   std::vector<double> head;
   double prism_head = 0.0;     // h_a / dH: mean head on the prism's base
   double exit_gradient = 0.0;  // i D / dH at the downstream surface against the pile
-  double tip_head = 0.0;       // h / dH at the pile's tip
+  double tip_head = 0.0;       // h / dH under the middle of the pile's tip
   int iterations = 0;
   double residual = 0.0;  // of the linear solve, relative to the right-hand side
 
