@@ -9,6 +9,7 @@
 #include "apps/case/case_builder.hpp"
 #include "apps/case/run_case.hpp"
 #include "apps/case/strength_reduction.hpp"
+#include "apps/seepage_failure/seepage_failure.hpp"
 #include "core/config.hpp"
 
 using namespace geosph;
@@ -67,6 +68,7 @@ TEST(ShippedCases, AllValidateWithoutPlacingTheirParticles) {
     if (entry.path().extension() != ".yaml") continue;
     const Config root = Config::load_file(entry.path().string(), {});
     if (root.has("strength_reduction")) check_strength_reduction(root);  // reads its keys
+    if (root.has("seepage_failure")) check_seepage_failure(root);
     auto unplaced = [&](const auto& cs) {
       EXPECT_EQ(cs->sim.world.particle_count(), 0u) << entry.path();
       EXPECT_GT(cs->planned_particles, 0.0) << entry.path();

@@ -2,6 +2,9 @@
 // with -DGEOSPH_LONG_TESTS=ON and run `ctest --test-dir build -L long` (docs/VALIDATION.md).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "tests/case_runner.hpp"
 #include "tests/consolidation_scores.hpp"
 
 using namespace geosph;
@@ -19,4 +22,24 @@ TEST(ConsolidationLong, TerzaghiAtLowConductivityWithRenormalisedDiffusion) {
     EXPECT_LT(c.isochrone_l2, 0.05) << "Tv " << c.tv;
     EXPECT_LT(c.total_stress_l2, 0.05) << "Tv " << c.tv;
   }
+}
+
+// The heave flume (cases/sheet_pile_heave, E = 1.5 MPa as the critical-gradient ctest, dx = 5 mm,
+// about 15 minutes on two cores): the prism heaves at a head difference within REFERENCES 4's
+// +-15 % of the flow net's for the same section, and below the head of factor of safety 1.5
+// its surface has not risen (docs/VALIDATION.md, "Sheet-pile heave").
+TEST(SheetPileHeaveLong, HeavesNearTheFlowNetsCriticalHead) {
+  const auto out = testing_support::run_shipped_case(
+      "sheet_pile_heave/sheet_pile_heave.yaml", {"phases.soil.law.young_modulus=1.5e6"}, "heave");
+  const double reference = out.results.at("seepage_failure.flow_net_critical_head");
+  EXPECT_NEAR(out.results.at("seepage_failure.critical_head"), reference, 0.15 * reference);
+  EXPECT_NEAR(out.results.at("seepage_failure.critical_head_by_rise"), reference, 0.15 * reference);
+  const auto& s = out.report.series;
+  const auto& up = s.of("heave_level_upstream");
+  const auto& down = s.of("heave_level_downstream");
+  const auto& surface = s.of("heave_prism_surface");
+  double risen = 0.0;
+  for (std::size_t k = 0; k < s.t.size(); ++k)
+    if (up[k] - down[k] <= reference / 1.5) risen = std::max(risen, surface[k] - surface.front());
+  EXPECT_LT(risen, 0.001);  // the app's rise, dx / 5
 }

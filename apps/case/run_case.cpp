@@ -9,6 +9,7 @@
 #include "apps/case/plugins.hpp"
 #include "apps/case/run_built.hpp"
 #include "apps/case/strength_reduction.hpp"
+#include "apps/seepage_failure/seepage_failure.hpp"
 #include "core/run/io/atomic_file.hpp"
 #include "core/run/memory.hpp"
 
@@ -67,12 +68,24 @@ CaseCheck check_case(const std::string& file, const std::vector<std::string>& ov
               "the case loads libraries, and a library runs code as it loads: geosph check "
               "loads them only when asked (--load-plugins)");
   if (root.has("strength_reduction")) check_strength_reduction(root);
+  if (root.has("seepage_failure")) check_seepage_failure(root);
   return case_dimension(root) == 2 ? check_built<2>(root) : check_built<3>(root);
 }
 
 CaseOutcome run_case(const CaseRequest& rq) {
   if (rq.threads > 0) omp_set_num_threads(rq.threads);
   const Config root = Config::load_file(rq.file, rq.overrides);
+  if (rq.seepage_failure && !root.has("seepage_failure"))
+    root.fail_here(
+        "geosph seepage-failure needs a seepage_failure section (the pile, the two reservoirs, "
+        "the flume; docs/USER_GUIDE.md, \"Seepage failure\")");
+  if (root.has("seepage_failure")) {
+    if (root.has("strength_reduction"))
+      root.fail("seepage_failure",
+                "a case is a strength-reduction sweep or a seepage-failure "
+                "analysis, not both");
+    return run_seepage_failure(rq, root);
+  }
   if (root.has("strength_reduction")) {
     if (!rq.restart.empty())
       throw ConfigError(

@@ -16,10 +16,11 @@ struct CaseRequest {
   std::vector<std::string> overrides;  // --set KEY=VALUE
   std::string out_dir;                 // empty: out/<case name>
   bool quiet = false;
-  std::string restart;     // checkpoint to continue from
-  bool force = false;      // continue it even where the case differs from the checkpoint's
-  bool overwrite = false;  // replace an earlier run's outputs in out_dir (else: refused)
-  int threads = 0;         // 0: leave OpenMP's default
+  std::string restart;           // checkpoint to continue from
+  bool force = false;            // continue it even where the case differs from the checkpoint's
+  bool overwrite = false;        // replace an earlier run's outputs in out_dir (else: refused)
+  int threads = 0;               // 0: leave OpenMP's default
+  bool seepage_failure = false;  // `geosph seepage-failure`: the case must have that section
 };
 
 // How a run takes its output folder: continuing (--restart), replacing (--overwrite) or new.

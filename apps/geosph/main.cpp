@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -26,6 +27,7 @@ int usage(int code) {
       "usage:\n"
       "  geosph run CASE.yaml [--out DIR] [--threads N] [--quiet] [--set KEY=VALUE ...]\n"
       "                       [--overwrite | --restart CHECKPOINT.h5 [--force]]\n"
+      "  geosph seepage-failure CASE.yaml [the options of run]\n"
       "  geosph check CASE.yaml [--stages] [--load-plugins] [--set KEY=VALUE ...]\n"
       "  geosph compare CASE.yaml --set KEY=V1,V2,... [--set KEY2=...] [--out DIR] [--jobs N]\n"
       "                       [--threads N] [--results A,B] [--probes P,Q] [--overwrite] "
@@ -135,7 +137,7 @@ int main(int argc, char** argv) {
   // (exit 139). Every file geosph writes is closed before it exits.
   H5dont_atexit();
   if (argc < 2) return usage(2);
-  const std::string cmd = argv[1];
+  std::string cmd = argv[1];
   if (cmd == "-h" || cmd == "--help" || cmd == "help") return usage(0);
   if (cmd == "models") {
     std::vector<std::string> plugins;
@@ -166,11 +168,14 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (cmd == "compare") return compare_command(argc, argv);
+  const bool seepage_failure = cmd == "seepage-failure";
+  if (seepage_failure) cmd = "run";
   if (cmd != "run" && cmd != "check") {
     std::fprintf(stderr, "geosph: unknown command '%s'\n", cmd.c_str());
     return usage(2);
   }
   geosph::CaseRequest rq;
+  rq.seepage_failure = seepage_failure;
   bool stages = false, load_plugins = false;
   for (int k = 2; k < argc; ++k) {
     const std::string a = argv[k];
@@ -224,6 +229,16 @@ int main(int argc, char** argv) {
     }
     const auto out = geosph::run_case(rq);
     if (!rq.quiet) std::printf("wrote %s\n%s\n", out.out_dir.c_str(), out.summary.str().c_str());
+    if (out.results.count("seepage_failure.critical_head")) {
+      // The heave and flow-net plots need Debian's python3 with matplotlib and h5py.
+      const std::string plot =
+          std::string("/usr/bin/python3 " GEOSPH_SCRIPT_DIR "/geosph_heave_plot.py '") +
+          out.out_dir + "'" + (rq.quiet ? " > /dev/null" : "");
+      if (std::system(plot.c_str()) != 0)
+        std::fprintf(stderr,
+                     "geosph: warning: no heave plots (python3 with matplotlib and h5py); the "
+                     "results are in summary.json\n");
+    }
     return 0;
   } catch (const geosph::ConfigError& e) {
     std::fprintf(stderr, "geosph: %s\n", e.what());
