@@ -259,7 +259,8 @@ void register_probes(ProbeRegistry<D>& r) {
       [](const Config& c, const World<D>& w) -> Ptr {
         const auto layer = probe_layer(c, w);
         if (!w.layers[layer].has_tensor("stress"))
-          c.fail("layer", "layer '" + c.string("layer") + "' carries no stress (a soil layer does)");
+          c.fail("layer",
+                 "layer '" + c.string("layer") + "' carries no stress (a soil layer does)");
         const std::string vertical = D == 2 ? "yy" : "zz";
         const std::string component = c.string("component", vertical);
         const std::string axes = D == 2 ? "xy" : "xyz";
