@@ -39,10 +39,13 @@ Series ramp(double blip_at = -1.0) {
 }  // namespace
 
 TEST(SeepageFailure, OnsetFromThePrismsStressAndSurface) {
-  const Series s = ramp(0.1);
+  Series s = ramp(0.1);
+  s.stress[100] = 0.0;  // one sample's jump (at h = 0.1) is no onset
+  s.stress[101] = -500.0;
   const HeaveOnset h = detect_heave(s.t, s.head, s.stress, s.surface, 0.1, 0.001);
-  // -200 + 1000 h >= -20 from h = 0.18; the surface 1 mm up from h = 0.2 (the blip at 0.1
-  // fell back, so it does not count).
+  // -200 + 1000 h >= -20 from h = 0.18 (the median of five samples: from the first whose
+  // neighbours are there too); the surface 1 mm up from h = 0.2 (the blip at 0.1 fell back, so
+  // it does not count).
   EXPECT_NEAR(h.stress_head, 0.18, 1e-9);
   EXPECT_NEAR(h.stress_time, 1.8, 1e-9);
   EXPECT_NEAR(h.rise_head, 0.2, 1e-9);

@@ -24,7 +24,7 @@ constexpr const char* kLevelDown = "heave_level_downstream";
 constexpr const char* kPrismStress = "heave_prism_base_stress";
 constexpr const char* kPrismSurface = "heave_prism_surface";
 
-// The entry of a list (phases, walls, boundaries) with this name; the model a phase must have.
+// The entry of a list (phases, walls, boundaries) with this name.
 std::optional<Config> named(const Config& root, const std::string& list, const std::string& name) {
   if (!root.has(list)) return std::nullopt;
   for (const auto& c : root.list(list))
@@ -131,8 +131,17 @@ HeaveOnset detect_heave(const std::vector<double>& t, const std::vector<double>&
   HeaveOnset h;
   if (t.empty()) return h;
   const double start = prism_stress.front(), level = prism_surface.front();
+  // The base stress by the median of five samples about each: a few particles' stress on a base
+  // four particles wide jumps from sample to sample, and one sample is no onset.
+  auto median_at = [&](std::size_t k) {
+    const std::size_t from = k < 2 ? 0 : k - 2, to = std::min(t.size(), k + 3);
+    std::vector<double> v(prism_stress.begin() + static_cast<std::ptrdiff_t>(from),
+                          prism_stress.begin() + static_cast<std::ptrdiff_t>(to));
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
   for (std::size_t k = 0; k < t.size(); ++k)
-    if (start < 0.0 && prism_stress[k] >= stress_fraction * start) {
+    if (start < 0.0 && median_at(k) >= stress_fraction * start) {
       h.stress_time = t[k], h.stress_head = head_difference[k];
       break;
     }

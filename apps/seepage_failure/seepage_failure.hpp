@@ -31,9 +31,10 @@ struct SeepageFailureSpec {
 SeepageFailureSpec read_seepage_failure(const Config& root);
 
 // The onset of heave in the app's probe series: the first sample where the mean vertical
-// effective stress on the prism's base is above stress_fraction times its start value (tension
-// positive: it starts negative), and the first after which the prism's surface stays at least
-// `rise` above where it started. NaN where the run never got there.
+// effective stress on the prism's base (the median of the five samples about it) is above
+// stress_fraction times its start value (tension positive: it starts negative), and the first
+// after which the prism's surface stays at least `rise` above where it started. NaN where the
+// run never got there.
 struct HeaveOnset {
   double stress_time = NAN, stress_head = NAN;  // head difference at that time, m
   double rise_time = NAN, rise_head = NAN;
