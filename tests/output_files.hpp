@@ -35,6 +35,14 @@ inline std::string read_text(const std::filesystem::path& p) {
   return ss.str();
 }
 
+// A text's lines, without their line ends.
+inline std::vector<std::string> lines_of(const std::string& text) {
+  std::istringstream in(text);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
 // A collection's text without the line naming the run that wrote it (a restart is a new run).
 inline std::string without_run_id(std::string text) {
   const auto at = text.find("<!-- geosph run ");

@@ -12,7 +12,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "apps/case/run_case.hpp"
@@ -262,9 +261,7 @@ TEST(CommandLine, BenchPrintsOneLinePerThreadCount) {
     return WEXITSTATUS(std::system((bench + " " + args + " > " + log + " 2>&1").c_str()));
   };
   ASSERT_EQ(run(dam_break + " --steps 3 --threads 1,2 --repeat 2 --set particles.dx=0.05"), 0);
-  std::istringstream lines(read_text(log));
-  std::vector<std::string> rows;
-  for (std::string line; std::getline(lines, line);) rows.push_back(line);
+  const std::vector<std::string> rows = testing_support::lines_of(read_text(log));
   ASSERT_EQ(rows.size(), 2u) << read_text(log);
   for (const char* key : {"\"particles\": ", "\"steps\": 3", "\"particle_steps_per_second\": ",
                           "\"moving_particle_steps_per_second\": ", "\"ns_per_pair\": ",

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -97,10 +96,8 @@ TEST(StrengthReduction, SweepStopsAtTheFirstFactorThatFails) {
        "strength_reduction.factors.to=3.0", "strength_reduction.factors.step=1.0"},
       "strength_reduction_sweep");
   const std::filesystem::path out = r.out_dir;
-  std::istringstream csv(testing_support::read_text(out / "strength_reduction.csv"));
-  std::string line;
-  std::vector<std::string> rows;
-  while (std::getline(csv, line)) rows.push_back(line);
+  const std::vector<std::string> rows =
+      testing_support::lines_of(testing_support::read_text(out / "strength_reduction.csv"));
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[0], "srf,cohesion,friction_angle,displacement,growth,failed");
   EXPECT_EQ(rows[1].substr(0, 14), "1.00,10000,20,");

@@ -37,6 +37,14 @@ int usage(int code) {
   return code;
 }
 
+// Runs a plotting script of apps/scripts on a run's folder with Debian's python3 (it carries
+// matplotlib and h5py); where that fails, a warning saying what is left.
+void plot_script(const char* script, const std::string& dir, bool quiet, const char* without) {
+  const std::string command = std::string("/usr/bin/python3 " GEOSPH_SCRIPT_DIR "/") + script +
+                              " '" + dir + "'" + (quiet ? " > /dev/null" : "");
+  if (std::system(command.c_str()) != 0) std::fprintf(stderr, "geosph: warning: %s\n", without);
+}
+
 // A whole number from 1 to 4096, or 0 ("1.5" or "4x" is refused, not read as 1 or 4).
 int count_argument(const std::string& v) {
   const bool digits =
@@ -106,14 +114,9 @@ int compare_command(int argc, char** argv) {
   try {
     const auto out = geosph::compare_case(rq);
     if (!rq.probes.empty()) {
-      // The overlay plots need Debian's python3 with matplotlib; without it the CSV stays.
-      const std::string plot =
-          std::string("/usr/bin/python3 " GEOSPH_SCRIPT_DIR "/geosph_compare_plot.py '") +
-          out.out_dir + "'";
-      if (std::system(plot.c_str()) != 0)
-        std::fprintf(stderr,
-                     "geosph: warning: no overlay plots (python3 with matplotlib); "
-                     "the probes are in compare_probes.csv\n");
+      plot_script("geosph_compare_plot.py", out.out_dir, false,
+                  "no overlay plots (python3 with matplotlib); the probes are in "
+                  "compare_probes.csv");
     }
     std::printf("wrote %s/compare.csv and compare.md\n\n%s", out.out_dir.c_str(),
                 out.markdown.c_str());
@@ -230,14 +233,9 @@ int main(int argc, char** argv) {
     const auto out = geosph::run_case(rq);
     if (!rq.quiet) std::printf("wrote %s\n%s\n", out.out_dir.c_str(), out.summary.str().c_str());
     if (out.results.count("seepage_failure.critical_head")) {
-      // The heave and flow-net plots need Debian's python3 with matplotlib and h5py.
-      const std::string plot =
-          std::string("/usr/bin/python3 " GEOSPH_SCRIPT_DIR "/geosph_heave_plot.py '") +
-          out.out_dir + "'" + (rq.quiet ? " > /dev/null" : "");
-      if (std::system(plot.c_str()) != 0)
-        std::fprintf(stderr,
-                     "geosph: warning: no heave plots (python3 with matplotlib and h5py); the "
-                     "results are in summary.json\n");
+      plot_script("geosph_heave_plot.py", out.out_dir, rq.quiet,
+                  "no heave plots (python3 with matplotlib and h5py); the results are in "
+                  "summary.json");
     }
     return 0;
   } catch (const geosph::ConfigError& e) {

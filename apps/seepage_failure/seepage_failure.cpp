@@ -4,10 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <optional>
-#include <sstream>
 
 #include "apps/case/case_builder.hpp"
 #include "apps/case/plugins.hpp"
@@ -90,7 +88,6 @@ SeepageFailureSpec read_seepage_failure(const Config& root) {
 
   const auto [up_x, up_half] = reservoir_zone(sf, root, "upstream");
   const auto [down_x, down_half] = reservoir_zone(sf, root, "downstream");
-  s.upstream = sf.string("upstream"), s.downstream = sf.string("downstream");
   if ((up_x - f.pile_x) * (down_x - f.pile_x) >= 0.0)
     sf.fail("downstream", "the two reservoirs must lie on either side of the pile");
   f.upstream_on_right = up_x > f.pile_x;
@@ -180,53 +177,29 @@ JsonObject event(double time, double head) {
   return o;
 }
 
-template <int D>
-void add_probes(Case<D>& cs, const SeepageFailureSpec& s, double dx) {
-  if constexpr (D == 2) {
-    auto& w = cs.sim.world;
-    for (const auto& p : cs.probes)
-      for (const char* mine : {kLevelUp, kLevelDown, kPrismStress, kPrismSurface})
-        if (p->name() == mine)
-          throw ConfigError(std::string("the seepage-failure app adds a probe named '") + mine +
-                            "': give the case's own probe another name");
-    const FlumeSection& f = s.section;
-    const std::size_t water = w.layer_index(s.water), soil = w.layer_index(s.soil);
-    const double side = f.upstream_on_right ? -1.0 : 1.0;  // towards the downstream side
-    const double face = f.pile_x + side * 0.5 * f.pile_thickness, D_ = f.embedment();
-    cs.probes.push_back(std::make_unique<SurfaceHeightProbe<2>>(
-        kLevelUp, water, Vec<1>(s.upstream_probe_x), s.level_band, dx));
-    cs.probes.push_back(std::make_unique<SurfaceHeightProbe<2>>(
-        kLevelDown, water, Vec<1>(s.downstream_probe_x), s.level_band, dx));
-    // The prism's base: the two rows of soil above the tip level (Terzaghi weighs the prism
-    // against the uplift there).
-    const double x0 = std::min(face, face + side * 0.5 * D_),
-                 x1 = std::max(face, face + side * 0.5 * D_);
-    cs.probes.push_back(std::make_unique<StressMeanProbe<2>>(
-        kPrismStress, soil, 1, 1, Vec<2>(x0, f.pile_tip), Vec<2>(x1, f.pile_tip + 2.0 * dx)));
-    cs.probes.push_back(std::make_unique<SurfaceHeightProbe<2>>(
-        kPrismSurface, soil, Vec<1>(0.5 * (x0 + x1)), 0.25 * D_, dx));
-  }
-}
-
-// probes.csv read back (the series of a run that stopped before it could report them).
-ProbeSeries read_probes_csv(const std::filesystem::path& file) {
-  ProbeSeries series;
-  std::ifstream in(file);
-  std::string line, cell;
-  if (!std::getline(in, line)) return series;
-  std::stringstream header(line);
-  std::getline(header, cell, ',');  // t
-  while (std::getline(header, cell, ',')) series.names.push_back(cell);
-  series.values.resize(series.names.size());
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::vector<double> v;
-    while (std::getline(row, cell, ',')) v.push_back(std::strtod(cell.c_str(), nullptr));
-    if (v.size() != series.names.size() + 1) break;  // a row cut short by the stop
-    series.t.push_back(v[0]);
-    for (std::size_t k = 0; k < series.names.size(); ++k) series.values[k].push_back(v[k + 1]);
-  }
-  return series;
+void add_probes(Case<2>& cs, const SeepageFailureSpec& s, double dx) {
+  auto& w = cs.sim.world;
+  for (const auto& p : cs.probes)
+    for (const char* mine : {kLevelUp, kLevelDown, kPrismStress, kPrismSurface})
+      if (p->name() == mine)
+        throw ConfigError(std::string("the seepage-failure app adds a probe named '") + mine +
+                          "': give the case's own probe another name");
+  const FlumeSection& f = s.section;
+  const std::size_t water = w.layer_index(s.water), soil = w.layer_index(s.soil);
+  const double side = f.upstream_on_right ? -1.0 : 1.0;  // towards the downstream side
+  const double face = f.pile_x + side * 0.5 * f.pile_thickness, D_ = f.embedment();
+  cs.probes.push_back(std::make_unique<SurfaceHeightProbe<2>>(
+      kLevelUp, water, Vec<1>(s.upstream_probe_x), s.level_band, dx));
+  cs.probes.push_back(std::make_unique<SurfaceHeightProbe<2>>(
+      kLevelDown, water, Vec<1>(s.downstream_probe_x), s.level_band, dx));
+  // The prism's base: the two rows of soil above the tip level (Terzaghi weighs the prism
+  // against the uplift there).
+  const double x0 = std::min(face, face + side * 0.5 * D_),
+               x1 = std::max(face, face + side * 0.5 * D_);
+  cs.probes.push_back(std::make_unique<StressMeanProbe<2>>(
+      kPrismStress, soil, 1, 1, Vec<2>(x0, f.pile_tip), Vec<2>(x1, f.pile_tip + 2.0 * dx)));
+  cs.probes.push_back(std::make_unique<SurfaceHeightProbe<2>>(
+      kPrismSurface, soil, Vec<1>(0.5 * (x0 + x1)), 0.25 * D_, dx));
 }
 
 struct Classical {
@@ -288,17 +261,21 @@ JsonObject analyse(const ProbeSeries& series, const SeepageFailureSpec& s, const
   return r;
 }
 
-// The flow nets of the case's pile and of a thin sheet; a section the grid cannot take is an
-// error at the section's key.
-Classical classical_solves(const Config& root, const SeepageFailureSpec& s) {
-  FlumeSection thin = s.section;
-  thin.pile_thickness = 0.0;
+// The flow net of a section; one the grid cannot take is an error at the case's section.
+FlowNet flow_net_or_fail(const Config& root, const FlumeSection& section, double spacing) {
   try {
-    return {solve_flow_net(s.section, s.flow_net_spacing),
-            solve_flow_net(thin, s.flow_net_spacing)};
+    return solve_flow_net(section, spacing);
   } catch (const std::invalid_argument& e) {
     root.child("seepage_failure").fail("flume", e.what());
   }
+}
+
+// The flow nets of the case's pile and of a thin sheet.
+Classical classical_solves(const Config& root, const SeepageFailureSpec& s) {
+  FlumeSection thin = s.section;
+  thin.pile_thickness = 0.0;
+  return {flow_net_or_fail(root, s.section, s.flow_net_spacing),
+          flow_net_or_fail(root, thin, s.flow_net_spacing)};
 }
 
 void write_flow_nets(const std::filesystem::path& dir, const Classical& c) {
@@ -306,18 +283,18 @@ void write_flow_nets(const std::filesystem::path& dir, const Classical& c) {
   write_text_atomically((dir / "flow_net_thin_sheet.csv").string(), c.sheet.csv());
 }
 
-template <int D>
-CaseOutcome run_dim(const CaseRequest& rq, const Config& root, const SeepageFailureSpec& s) {
+// The app is for 2D sections (read_seepage_failure refuses 3D).
+CaseOutcome run_2d(const CaseRequest& rq, const Config& root, const SeepageFailureSpec& s) {
   const Classical classical = classical_solves(root, s);  // a bad section fails before the build
-  const Registries<D> registries = case_registries<D>(root, builtin_registries<D>());
-  auto cs = build_case<D>(root, registries);
+  const Registries<2> registries = case_registries<2>(root, builtin_registries<2>());
+  auto cs = build_case<2>(root, registries);
   const double dx = root.child("particles").number("dx");
-  add_probes<D>(*cs, s, dx);
+  add_probes(*cs, s, dx);
   const std::filesystem::path dir = rq.out_dir.empty() ? std::filesystem::path("out") / cs->name
                                                        : std::filesystem::path(rq.out_dir);
   CaseOutcome out;
   try {
-    out = run_built_case<D>(*cs, rq);
+    out = run_built_case<2>(*cs, rq);
   } catch (const SimulationError& e) {
     // A failure may well end in a blow-up: what the probes saw up to it still says when the
     // ground heaved. summary.json holds that and why the run stopped; the error goes on.
@@ -326,8 +303,8 @@ CaseOutcome run_dim(const CaseRequest& rq, const Config& root, const SeepageFail
     summary.set("case", cs->name);
     summary.set("mode", "seepage_failure");
     summary.set("stopped", std::string(e.what()));
-    summary.set("seepage_failure",
-                analyse(read_probes_csv(dir / "probes.csv"), s, classical, results, rq.quiet));
+    summary.set("seepage_failure", analyse(read_probe_series((dir / "probes.csv").string()), s,
+                                           classical, results, rq.quiet));
     write_flow_nets(dir, classical);
     write_text_atomically((dir / "summary.json").string(), summary.str() + "\n");
     throw;
@@ -344,15 +321,11 @@ CaseOutcome run_dim(const CaseRequest& rq, const Config& root, const SeepageFail
 
 void check_seepage_failure(const Config& root) {
   const SeepageFailureSpec s = read_seepage_failure(root);
-  try {
-    solve_flow_net(s.section, s.flow_net_spacing);
-  } catch (const std::invalid_argument& e) {
-    root.child("seepage_failure").fail("flume", e.what());
-  }
+  flow_net_or_fail(root, s.section, s.flow_net_spacing);  // the thin sheet's grid is a subset
 }
 
 CaseOutcome run_seepage_failure(const CaseRequest& rq, const Config& root) {
-  return run_dim<2>(rq, root, read_seepage_failure(root));
+  return run_2d(rq, root, read_seepage_failure(root));
 }
 
 }  // namespace geosph

@@ -16,9 +16,9 @@
 namespace geosph {
 
 struct SeepageFailureSpec {
-  std::string soil, water;           // the layers
-  std::string upstream, downstream;  // the reservoirs whose levels make the head difference
-  double upstream_probe_x = 0.0;     // where their levels are read (the zones' middles)
+  std::string soil, water;  // the layers
+  double upstream_probe_x =
+      0.0;  // where the two reservoirs' levels are read (their zones' middles)
   double downstream_probe_x = 0.0;
   double level_band = 0.0;        // across which each level is averaged
   FlumeSection section;           // the pile from its wall, the rest from the section

@@ -1,8 +1,37 @@
 #include "core/run/results.hpp"
 
 #include <array>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 namespace geosph {
+
+std::vector<double> csv_numbers(const std::string& line) {
+  std::stringstream ls(line);
+  std::string cell;
+  std::vector<double> row;
+  while (std::getline(ls, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+  return row;
+}
+
+ProbeSeries read_probe_series(const std::string& file) {
+  ProbeSeries series;
+  std::ifstream in(file);
+  std::string line, cell;
+  if (!std::getline(in, line)) return series;
+  std::stringstream header(line);
+  std::getline(header, cell, ',');  // t
+  while (std::getline(header, cell, ',')) series.names.push_back(cell);
+  series.values.resize(series.names.size());
+  while (std::getline(in, line)) {
+    const std::vector<double> row = csv_numbers(line);
+    if (row.size() != series.names.size() + 1) break;
+    series.t.push_back(row[0]);
+    for (std::size_t k = 0; k < series.names.size(); ++k) series.values[k].push_back(row[k + 1]);
+  }
+  return series;
+}
 
 namespace {
 

@@ -37,6 +37,13 @@ struct ProbeSeries {
   }
 };
 
+// One row of probes.csv (t, then each probe's value) as numbers.
+std::vector<double> csv_numbers(const std::string& line);
+
+// probes.csv read back: the names from its header, then its rows while each is whole (a run
+// stopped while it wrote one leaves it short).
+ProbeSeries read_probe_series(const std::string& file);
+
 class Result {
  public:
   explicit Result(std::string name) : name_(std::move(name)) {}

@@ -248,10 +248,7 @@ class Runner {
     std::string line;
     if (in && std::getline(in, line) && line == header()) {
       while (std::getline(in, line)) {
-        std::stringstream ls(line);
-        std::string cell;
-        std::vector<double> row;
-        while (std::getline(ls, cell, ',')) row.push_back(std::strtod(cell.c_str(), nullptr));
+        const std::vector<double> row = csv_numbers(line);
         if (row.size() != probes_.size() + 1 || row[0] > w.t + 1e-12) break;
         report_.series.t.push_back(row[0]);
         for (std::size_t k = 0; k < probes_.size(); ++k)
