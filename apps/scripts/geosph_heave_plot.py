@@ -76,6 +76,8 @@ def flow_net_plot(out, p, sf, summary):
     i = min(range(len(ts)), key=lambda j: abs(ts[j] - t))
     down = p["heave_level_downstream"][i]
     dh = p["heave_level_upstream"][i] - down
+    if not dh > 0.0:
+        raise ValueError(f"no head difference at t = {t:.3g} s to scale the pore pressure by")
     excess = (pw / (1000.0 * 9.81) + x[:, 1] - down) / dh
     # The flow net's cells on their grid (NaN outside the soil).
     xs, ys = np.unique(net[:, 0]), np.unique(net[:, 1])
@@ -108,9 +110,9 @@ def main(out):
     heave_plot(out, p, sf)
     try:
         flow_net_plot(out, p, sf, summary)
+        print(f"wrote {out}/heave.png and flow_net.png")
     except (ImportError, OSError, KeyError, ValueError) as e:
-        print(f"geosph_heave_plot: no flow_net.png ({e})", file=sys.stderr)
-    print(f"wrote {out}/heave.png and flow_net.png")
+        print(f"wrote {out}/heave.png; no flow_net.png ({e})")
 
 
 if __name__ == "__main__":
