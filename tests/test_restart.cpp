@@ -116,12 +116,15 @@ TEST(Restart, SoilRunContinuesBitForBit) {
 }
 
 // A coupled soil-water run (submerged soil, coarse) continues bit for bit: the water's partial
-// densities, the porosity and the drag of the coming step come back from the checkpoint.
+// densities, the porosity and the drag of the coming step come back from the checkpoint (the
+// momentum-conserving solve's pairs from evaluating the rates again).
 TEST(Restart, SeepageRunContinuesBitForBit) {
-  expect_restart_bit_for_bit("submerged_soil/submerged_soil.yaml",
-                             {"time.end=0.15", "output.frame_interval=0.05",
-                              "output.checkpoint_interval=0.05", "output.checkpoints_kept=10"},
-                             "particles.dx=0.04", "seepage");
+  for (const std::string drag : {"frozen_partner", "momentum_conserving"})
+    expect_restart_bit_for_bit(
+        "submerged_soil/submerged_soil.yaml",
+        {"time.end=0.15", "output.frame_interval=0.05", "output.checkpoint_interval=0.05",
+         "output.checkpoints_kept=10", "couplings.seepage.implicit_drag=" + drag},
+        "particles.dx=0.04", "seepage_" + drag);
 }
 
 TEST(Restart, WrongCheckpointIsAClearError) {

@@ -17,7 +17,12 @@ void register_couplings(CouplingRegistry<D>& r) {
        ParamSpec::choice("drag_porosity", {"soil", "water"}, "soil",
                          "the n of each pair's drag: the soil particle's, or the porosity "
                          "interpolated at the water particle (kernel-smeared faces of a soil "
-                         "body then resist as its inside)")},
+                         "body then resist as its inside)"),
+       ParamSpec::choice("implicit_drag", {"frozen_partner", "momentum_conserving"},
+                         "frozen_partner",
+                         "each layer's velocity update toward its partners' current velocity, or "
+                         "both layers solved at once pair by pair (momentum conserved exactly; "
+                         "conjugate gradients, dearer)")},
       "saturated soil and pore water as overlapping layers: porosity, pore pressure, buoyancy, "
       "implicit drag from a seepage law");
 }

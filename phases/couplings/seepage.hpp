@@ -10,8 +10,10 @@
 // through a soil body is its length, so a plug's kernel-smeared faces resist as the rest of it
 // (with the soil's n the faces fall short by (n / n_w)^2 where the water's n_w rises to 1).
 // The drag is stiff (explicit steps need (beta_w + beta_s) dt < 2), so it is applied implicitly
-// over the time scheme's coming velocity update toward the partner's current velocity: stable at
-// any dt, and exact in the steady state (the Darcy flux); momentum is conserved to O(dt^2).
+// over the time scheme's coming velocity update, either toward the partner's current velocity
+// (frozen partner: stable at any dt, exact in the steady state, momentum conserved to O(dt^2)),
+// or for both layers at once pair by pair (implicit_drag: momentum_conserving,
+// pair_drag_solve.hpp).
 #pragma once
 
 #include <algorithm>
@@ -22,15 +24,17 @@
 
 #include "core/pair_loop.hpp"
 #include "core/world.hpp"
+#include "phases/couplings/pair_drag_solve.hpp"
 #include "phases/couplings/seepage_law.hpp"
 #include "phases/couplings/seepage_laws.hpp"
 
 namespace geosph {
 
 struct SeepageParameters {
-  double grain_density = 2650.0;  // rho_s, kg/m^3
-  double water_density = 1000.0;  // rho_w, kg/m^3
-  bool water_porosity = false;    // the drag's n from the water particle, not the soil's
+  double grain_density = 2650.0;     // rho_s, kg/m^3
+  double water_density = 1000.0;     // rho_w, kg/m^3
+  bool water_porosity = false;       // the drag's n from the water particle, not the soil's
+  bool momentum_conserving = false;  // the drag solved for both layers at once
 };
 
 // The soil's pore-pressure field: Shepard-interpolated from the water at each soil particle.
@@ -152,7 +156,13 @@ class SeepageCoupling final : public Component<D> {
     auto& Wt = w.layers[water_];
     auto& S = w.layers[soil_];
     water_drag_.resize(Wt.owned());
-    const WaterSide in{Wt.scalar(kPorosity), water_drag_, p_.water_porosity};
+    const bool pairs = p_.momentum_conserving;
+    if (pairs) {
+      pairs_.partners.resize(Wt.owned());
+      extend_.resize(Wt.owned());
+    }
+    const WaterSide in{Wt.scalar(kPorosity), water_drag_, p_.water_porosity,
+                       pairs ? pairs_.partners.data() : nullptr, pairs ? extend_.data() : nullptr};
     using FromSoil = typename WaterSide::template FromSoil<Inertial>;
     const FromSoil from_soil{&Wt,
                              darcy_factor_.data(),
@@ -164,6 +174,36 @@ class SeepageCoupling final : public Component<D> {
     SourcesOf<D, typename WaterSide::FromWall> walls;
     for (std::size_t k : walls_) walls.push_back({{k, &w.layers[k]}, {}});
     gather<D>(w.neighbours, water_, Wt, w.kernel, in, soil, walls);
+    if (pairs) fill_pairs<Inertial>(w);
+  }
+
+  // The momentum-conserving solve's pairs: K_ij of each water <- soil pair (the frozen update's
+  // terms of that pair, times the water particle's volume), then the soil's rows by transpose.
+  template <bool Inertial>
+  void fill_pairs(World<D>& w) {
+    auto& Wt = w.layers[water_];
+    auto& S = w.layers[soil_];
+    pairs_.layout();
+    using Fill = PairFill<Inertial>;
+    const Fill fill{&pairs_, extend_.data()};
+    const typename Fill::FromSoil from_soil{
+        &Wt,
+        Wt.scalar(kPorosity).data(),
+        darcy_factor_.data(),
+        Inertial ? S.scalar(kInertialCoefficient).data() : nullptr,
+        p_.grain_density,
+        p_.water_density * kStandardGravity,
+        p_.water_porosity,
+        pairs_.soil_of(),
+        pairs_.coupling()};
+    SourcesOf<D, typename Fill::FromSoil> soil{{{soil_, &S}, from_soil}};
+    gather<D>(w.neighbours, water_, Wt, w.kernel, fill, soil);
+    pairs_.transpose(S.owned());
+  }
+
+  // Iterations of the last momentum-conserving solve (0 with the frozen partner).
+  int drag_iterations() const {
+    return iterations_;
   }
 
   // Buoyancy on the soil, and the soil's drag (after the water's pressure: it needs p_w).
@@ -197,6 +237,11 @@ class SeepageCoupling final : public Component<D> {
   // v_new = (v_base + s a + s beta v_partner) / (1 + s beta) over the coming velocity update
   // v = v_base + s a of the time scheme, written back as the acceleration the update uses.
   void implicit_velocity(World<D>& w, const VelocityUpdate<D>& up) override {
+    if (p_.momentum_conserving) {
+      iterations_ = pairs_.solve(w.layers[soil_], w.layers[water_], *up.base[soil_],
+                                 *up.base[water_], up.step);
+      return;
+    }
     relax(w.layers[soil_], soil_drag_, *up.base[soil_], up.step);
     relax(w.layers[water_], water_drag_, *up.base[water_], up.step);
   }
@@ -349,10 +394,13 @@ class SeepageCoupling final : public Component<D> {
     struct Acc {
       double solid = 0.0, darcy = 0.0, inertial = 0.0, soil_cover = 0.0, wall_cover = 0.0;
       Vec<D> darcy_v = Vec<D>::Zero(), inertial_v = Vec<D>::Zero();
+      std::uint32_t partners = 0;
     };
     std::vector<double>& porosity;
     std::vector<Drag>& drag;
     bool water_porosity;
+    std::uint32_t* partners;  // soil partners of each water particle; null unless pair solve
+    double* extend;           // the wall's extension of the drag; null unless pair solve
     Acc initialize(std::size_t) const { return {}; }
     template <bool Inertial>
     struct FromSoil {
@@ -365,6 +413,7 @@ class SeepageCoupling final : public Component<D> {
                     const Pair<D>& pr) const {
         const auto& o = *s.set;
         const double vw = o.m[j] / o.rho[j] * pr.w;
+        ++acc.partners;
         acc.soil_cover += vw;
         acc.solid += vw * o.rho[j] / grain_density;  // V_j (1 - n_j) W, 1 - n_j = rho_j / rho_s
         const double n = 1.0 - o.rho[j] / grain_density;
@@ -393,12 +442,62 @@ class SeepageCoupling final : public Component<D> {
       porosity[i] = n;
       const double m = water_porosity ? n : 1.0;  // the pair's n, if not the soil particle's
       const double c = acc.darcy + m * acc.inertial;
+      const double wall_extension =
+          acc.soil_cover > 0.0 ? 1.0 + acc.wall_cover / acc.soil_cover : 1.0;
+      if (partners) {
+        partners[i] = acc.partners;
+        extend[i] = wall_extension;
+      }
       if (!(c > 0.0)) {
         drag[i] = {};
         return;
       }
-      const double extend = 1.0 + acc.wall_cover / acc.soil_cover;
-      drag[i] = {extend * m * m * c, (acc.darcy_v + m * acc.inertial_v) / c};
+      drag[i] = {wall_extension * m * m * c, (acc.darcy_v + m * acc.inertial_v) / c};
+    }
+  };
+
+  // Water i from soil j again, with n_i known: K_ij = V_i n^2 gamma_w (1 / k_j + b_j n |v_i - v_j|)
+  // V_j W in the pair's n (as WaterSide sums it), into the pair solve's row of i; the wall's
+  // extension (extend - 1) sum K toward the K-weighted soil velocity stays one-sided.
+  template <bool Inertial>
+  struct PairFill {
+    struct Acc {
+      std::size_t at = 0;
+      double sum = 0.0;
+      Vec<D> sum_v = Vec<D>::Zero();
+    };
+    PairDragSolve<D>* pairs;
+    const double* extend;
+    Acc initialize(std::size_t i) const { return {pairs->row_start(i), 0.0, Vec<D>::Zero()}; }
+    struct FromSoil {
+      const ParticleSet<D>* water;
+      const double* water_porosity_field;
+      const double* darcy_factor;
+      const double* inertial;
+      double grain_density, gamma_w;
+      bool water_porosity;
+      std::uint32_t* soil_of;
+      double* coupling;
+      void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
+                    const Pair<D>& pr) const {
+        const auto& o = *s.set;
+        const double n_soil = 1.0 - o.rho[j] / grain_density;
+        const double n = water_porosity ? water_porosity_field[i] : n_soil;
+        const double volume_pair = water->m[i] / water->rho[i] * o.m[j] / o.rho[j] * pr.w;
+        double per_head = darcy_factor[j];
+        if constexpr (Inertial)
+          per_head += gamma_w * inertial[j] * n * (water->v[i] - o.v[j]).norm();
+        const double pair_drag = n * n * per_head * volume_pair;
+        soil_of[acc.at] = j;
+        coupling[acc.at] = pair_drag;
+        ++acc.at;
+        acc.sum += pair_drag;
+        acc.sum_v += pair_drag * o.v[j];
+      }
+    };
+    void update(std::size_t i, const Acc& acc) const {
+      if (!(acc.sum > 0.0)) return;
+      pairs->set_extension(i, (extend[i] - 1.0) * acc.sum, acc.sum_v / acc.sum);
     }
   };
 
@@ -409,6 +508,9 @@ class SeepageCoupling final : public Component<D> {
   bool inertial_;
   std::vector<double> porosity_, darcy_factor_;  // of the soil particles, from the law stage
   std::vector<Drag> soil_drag_, water_drag_;     // rate evaluation -> implicit_velocity
+  PairDragSolve<D> pairs_;                       // momentum_conserving: K_ij -> implicit_velocity
+  std::vector<double> extend_;                   // of the water particles, for the pair solve
+  int iterations_ = 0;
 };
 
 }  // namespace geosph

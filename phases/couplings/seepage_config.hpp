@@ -50,6 +50,9 @@ std::unique_ptr<SeepageCoupling<D>> make_seepage_coupling(const Config& c,
   p.grain_density = soil->grain_density();
   p.water_density = water->reference_density();
   p.water_porosity = c.choice("drag_porosity", "soil", {"soil", "water"}) == "water";
+  p.momentum_conserving =
+      c.choice("implicit_drag", "frozen_partner", {"frozen_partner", "momentum_conserving"}) ==
+      "momentum_conserving";
   // Walls that hold both layers continue the soil's porosity into themselves.
   std::vector<std::size_t> soil_walls;
   for (const auto& held : ctx.walls)
