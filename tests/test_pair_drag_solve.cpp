@@ -7,25 +7,17 @@
 
 #include "apps/case/case_builder.hpp"
 #include "phases/couplings/seepage.hpp"
+#include "tests/seepage_lattice.hpp"
 
 using namespace geosph;
 
 namespace {
 
 std::string case_text(const std::string& drag, double k) {
-  return R"(name: lattice
-particles: {dx: 0.1}
-gravity: [0, -9.81]
-time: {end: 0.1}
-phases:
-  - {name: water, model: water, eos: {model: tait, sound_speed: 20},
-     blocks: [{min: [0, 0], max: [1, 1], velocity: [0.01, 0.002]}]}
-  - {name: soil, model: soil, grain_density: 2650, porosity: 0.4,
-     law: {model: linear_elastic, young_modulus: 1.0e7}, initial_stress: {model: none},
-     blocks: [{min: [0, 0], max: [1, 1]}]}
-couplings:
-  - {model: seepage, between: [soil, water], implicit_drag: )" +
-         drag + ", law: {model: darcy, hydraulic_conductivity: " + std::to_string(k) + "}}\n";
+  return testing_support::seepage_lattice_case(
+      "implicit_drag: " + drag +
+          ", law: {model: darcy, hydraulic_conductivity: " + std::to_string(k) + "}",
+      "[0.01, 0.002]");
 }
 
 struct Update {

@@ -9,6 +9,7 @@
 #include "phases/couplings/kozeny_carman_law.hpp"
 #include "phases/couplings/seepage.hpp"
 #include "phases/couplings/seepage_laws.hpp"
+#include "tests/seepage_lattice.hpp"
 
 using namespace geosph;
 
@@ -16,19 +17,7 @@ namespace {
 constexpr double kDx = 0.1, kPorosityOfSoil = 0.4, kFlow = 0.01, kK = 1e-3;
 
 std::string case_text(const std::string& law) {
-  return R"(name: lattice
-particles: {dx: 0.1}
-gravity: [0, -9.81]
-time: {end: 0.1}
-phases:
-  - {name: water, model: water, eos: {model: tait, sound_speed: 20},
-     blocks: [{min: [0, 0], max: [1, 1], velocity: [0.01, 0]}]}
-  - {name: soil, model: soil, grain_density: 2650, porosity: 0.4,
-     law: {model: linear_elastic, young_modulus: 1.0e7}, initial_stress: {model: none},
-     blocks: [{min: [0, 0], max: [1, 1]}]}
-couplings:
-  - {model: seepage, between: [soil, water], law: )" +
-         law + "}\n";
+  return testing_support::seepage_lattice_case("law: " + law);
 }
 
 struct Lattice {
