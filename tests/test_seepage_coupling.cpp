@@ -116,6 +116,41 @@ TEST(SeepageCoupling, PorePressureIsTheShepardMeanOfTheWaters) {
   }
 }
 
+// A wall that holds both layers continues the soil into itself: the porosity of the water beside
+// it is, row by row, that of the water in the middle of the layer, across the soil's kernel-
+// smeared lower face too (where the wall, counted as soil while any soil particle was in a
+// water particle's kernel, made n jump from 0.85 to 1 between two rows).
+TEST(SeepageCoupling, PorosityBesideAWallFollowsTheSoilsFace) {
+  const std::string text = R"(name: wall_face
+particles: {dx: 0.02}
+gravity: [0, -9.81]
+time: {end: 0.1}
+phases:
+  - {name: water, model: water, eos: {model: tait, sound_speed: 20},
+     blocks: [{min: [0, 0], max: [0.4, 0.6]}]}
+  - {name: soil, model: soil, grain_density: 2650, porosity: 0.4,
+     law: {model: linear_elastic, young_modulus: 1.0e7}, initial_stress: {model: none},
+     blocks: [{min: [0, 0.3], max: [0.4, 0.6]}]}
+couplings:
+  - {model: seepage, between: [soil, water], law: {model: darcy, hydraulic_conductivity: 1.0e-3}}
+walls:
+  - {name: left, holds: [water, soil], slip: free_slip, block: {min: [-0.06, 0], max: [0, 0.7], normal: [1, 0]}}
+)";
+  auto cs = build_case<2>(Config::load_string(text, "wall_face.yaml"), builtin_registries<2>());
+  cs->sim.initialize();
+  const auto& W = cs->sim.world.layers[cs->sim.world.layer_index("water")];
+  const auto& n = W.scalar(kPorosity);
+  int rows = 0;
+  for (std::size_t i = 0; i < W.size(); ++i) {
+    if (std::abs(W.x[i][0] - 0.01) > 1e-9 || W.x[i][1] < 0.2 || W.x[i][1] > 0.4) continue;
+    std::size_t j = 0;  // the water particle of the same row in the middle
+    while (std::abs(W.x[j][0] - 0.21) > 1e-9 || std::abs(W.x[j][1] - W.x[i][1]) > 1e-9) ++j;
+    EXPECT_NEAR(n[i], n[j], 0.02) << "row at z = " << W.x[i][1];
+    ++rows;
+  }
+  EXPECT_EQ(rows, 10);
+}
+
 TEST(SeepageLaws, ErgunConductivityFollowsKozenyCarmanAndDarcyIsForchheimerWithoutB) {
   const ErgunLaw ergun(1e-3, 1e-3);
   const std::vector<double> n{0.35, 0.45};

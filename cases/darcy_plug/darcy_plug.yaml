@@ -43,6 +43,10 @@ phases:
     porosity: 0.4
     law: {model: linear_elastic, young_modulus: 10.0e6, poisson_ratio: 0.3}
     viscosity: {alpha: 0.1, beta: 0}
+    # No artificial stress: the plug stays elastic and in compression but for a few particles
+    # beside the no-slip partition, where Gray's term, repulsive only in tension, ran away (at
+    # dx = 0.01 half the plug was in tension within 0.05 s; docs/VALIDATION.md, Darcy plug).
+    artificial_stress: {epsilon: 0}
     initial_stress: {model: k0, water_table: 0.9}
     blocks:
       - {min: [0, 0.3], max: [0.1, 0.5]}

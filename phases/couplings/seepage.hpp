@@ -388,9 +388,11 @@ class SeepageCoupling final : public Component<D> {
   // gamma_w sum n^2 (1 / k_j + b_j n |v_i - v_j|) V_j W toward the same-weighted soil velocity,
   // n the pair's porosity on both sides of it: the soil particle's n_j, or the water's n_i
   // (drag_porosity: water; then a factor outside the sum). Walls that hold both layers
-  // count as soil of the porosity around them: without it the porosity rises at a base, the drag
-  // there is a kernel's deficit weaker and the water short-cuts along the wall.
+  // continue the soil into themselves (the solid sum over 1 - wall cover; the drag as though
+  // the wall were soil): without it the porosity rises at a base, the drag there is a kernel's
+  // deficit weaker and the water short-cuts along the wall.
   struct WaterSide {
+    static constexpr double kLeastOpenCover = 0.25;  // a corner's: 3/4 of the kernel in walls
     struct Acc {
       double solid = 0.0, darcy = 0.0, inertial = 0.0, soil_cover = 0.0, wall_cover = 0.0;
       Vec<D> darcy_v = Vec<D>::Zero(), inertial_v = Vec<D>::Zero();
@@ -436,8 +438,10 @@ class SeepageCoupling final : public Component<D> {
       }
     };
     void update(std::size_t i, const Acc& acc) const {
-      double solid = acc.solid;
-      if (acc.soil_cover > 0.0) solid += acc.wall_cover * acc.solid / acc.soil_cover;
+      // The wall continues the soil as far as the soil fills the kernel's part outside the wall:
+      // continuous as the last soil particle leaves the kernel (a jump there, from the wall
+      // counted as soil to not, took 24 % off n rho_w's intrinsic density at once).
+      const double solid = acc.solid / std::max(1.0 - acc.wall_cover, kLeastOpenCover);
       const double n = std::clamp(1.0 - solid, 0.01, 1.0);
       porosity[i] = n;
       const double m = water_porosity ? n : 1.0;  // the pair's n, if not the soil particle's
