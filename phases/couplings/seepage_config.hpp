@@ -3,6 +3,7 @@
 // stress takes its buoyancy.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -57,6 +58,17 @@ std::unique_ptr<SeepageCoupling<D>> make_seepage_coupling(const Config& c,
   std::vector<std::size_t> soil_walls;
   for (const auto& held : ctx.walls)
     if (held.count(soil_name) && held.count(water_name)) soil_walls.push_back(held.at(soil_name));
+  if (p.momentum_conserving) {
+    // The pair solve's rows: each water-soil pair twice (index and K), about pi (2.6 dx)^2
+    // pairs per water particle in 2D and 4/3 pi (2.6 dx)^3 in 3D; per particle of either layer
+    // five conjugate-gradient vectors and a diagonal, per water particle its row's bookkeeping.
+    const double pairs = D == 2 ? 21.0 : 74.0;
+    const double rows = 5.0 * sizeof(Vec<D>) + sizeof(double);
+    const double water_rows = sizeof(std::uint32_t) + 3.0 * sizeof(double) + sizeof(Vec<D>);
+    world.layers[water->layer()].add_scratch_bytes(
+        pairs * 2.0 * (sizeof(std::uint32_t) + sizeof(double)) + rows + water_rows);
+    world.layers[soil->layer()].add_scratch_bytes(rows);
+  }
   world.layers[water->layer()].add_scalar(kPorosity, 1.0);
   water->make_porous();
   soil->set_pore_fluid_density(p.water_density);
