@@ -168,9 +168,10 @@ TEST(DarcyPlug, HeldHeadsAndAFluxThatDoesNotFall) {
   EXPECT_GT(early, 0.8 * 1e-2 * 0.5);  // driven: near k times the held gradient
 }
 
-// Inside the plug the flux is k times the gradient there within 3 %. Red since the walls are
-// refined: 1.045 at dx = 0.02 (t from 0.4 s); the rows of a wall at the fluid's spacing had
-// held the pore water beside the walls 12 % back, which the middle's excess made up for.
+// Inside the plug the flux is k times the gradient there within 3 %. Red at dx = 0.02 since the
+// walls are refined: 1.044 (t from 0.4 s; the rows of a wall at the fluid's spacing had held the
+// pore water beside the walls 12 % back, which the middle's excess made up for). At the case's
+// dx = 0.01 it holds: 1.000 (and 1.005 at k = 1e-2; docs/VALIDATION.md, about 2 minutes a run).
 TEST(DarcyPlug, DISABLED_DarcyInsideThePlug) {
   const auto r =
       run_seepage_case("darcy_plug/darcy_plug.yaml", {"particles.dx=0.02"}, "plug_inside");
