@@ -68,10 +68,6 @@ class PairDragSolve {
       }
   }
 
-  // Sum of K_ij over particle i's partners (kg/s) and the K-weighted partner velocity.
-  double soil_resistance(std::size_t i) const { return row_sum(soil_start_, soil_coupling_, i); }
-  double water_resistance(std::size_t i) const { return row_sum(water_start_, coupling_, i); }
-
   // Solves the coming velocity update v = base + s a of both layers with the drag implicit and
   // writes it back as their accelerations; returns the iterations taken.
   int solve(ParticleSet<D>& soil, ParticleSet<D>& water, const std::vector<Vec<D>>& soil_base,
@@ -168,13 +164,6 @@ class PairDragSolve {
   }
 
  private:
-  static double row_sum(const std::vector<std::size_t>& start, const std::vector<double>& k,
-                        std::size_t i) {
-    double sum = 0.0;
-    for (std::size_t e = start[i]; e < start[i + 1]; ++e) sum += k[e];
-    return sum;
-  }
-
   // Per axis: b . D^-1 b of the preconditioned norm.
   Vec<D> weighted(const Vec<D>& a, const Vec<D>& b, std::size_t i) const {
     return a.cwiseProduct(b) / diagonal_[i];

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -59,10 +60,13 @@ std::unique_ptr<SeepageCoupling<D>> make_seepage_coupling(const Config& c,
   for (const auto& held : ctx.walls)
     if (held.count(soil_name) && held.count(water_name)) soil_walls.push_back(held.at(soil_name));
   if (p.momentum_conserving) {
-    // The pair solve's rows: each water-soil pair twice (index and K), about pi (2.6 dx)^2
-    // pairs per water particle in 2D and 4/3 pi (2.6 dx)^3 in 3D; per particle of either layer
-    // five conjugate-gradient vectors and a diagonal, per water particle its row's bookkeeping.
-    const double pairs = D == 2 ? 21.0 : 74.0;
+    // The pair solve's rows: each water-soil pair twice (index and K), as many pairs per water
+    // particle as lattice points in the kernel's support (pi r^2 / dx^2 in 2D, 4/3 pi r^3 / dx^3
+    // in 3D); per particle of either layer five conjugate-gradient vectors and a diagonal, per
+    // water particle its row's bookkeeping.
+    const double reach = kernel_support(world.kernel) / world.dx;
+    const double pairs = D == 2 ? std::numbers::pi * reach * reach
+                                : 4.0 / 3.0 * std::numbers::pi * reach * reach * reach;
     const double rows = 5.0 * sizeof(Vec<D>) + sizeof(double);
     const double water_rows = sizeof(std::uint32_t) + 3.0 * sizeof(double) + sizeof(Vec<D>);
     world.layers[water->layer()].add_scratch_bytes(
