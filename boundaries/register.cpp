@@ -193,15 +193,19 @@ void register_flow_boundaries(FlowBoundaryRegistry<D>& r) {
             c.fail("level",
                    "every level must lie above the zone's bottom and at least dx below "
                    "its top");
+        const double tolerance = c.number("tolerance", 0.0, Range::closed(0.0, 0.5 * w.dx));
         return std::make_unique<Reservoir<D>>(c.string("name"), ctx.layer, lo, hi,
-                                              std::move(target), w.dx);
+                                              std::move(target), w.dx, tolerance);
       },
       {ParamSpec::word("layer", "the fluid layer it holds"),
        ParamSpec::vector("zone.min", "m", "D",
                          "the zone's lower corner (its bottom below the "
                          "level, in free water)"),
        ParamSpec::vector("zone.max", "m", "D", "the upper corner (its top above the level)"),
-       ParamSpec::table("level", "the level held (m), or [[t, level], ...] piecewise linear")},
+       ParamSpec::table("level", "the level held (m), or [[t, level], ...] piecewise linear"),
+       {"tolerance", "m", 0.0, 0.0, 1e300,
+        "how far the level may stray before water is added or taken off (at most dx / 2; 0: "
+        "half a particle's volume over the zone's area)"}},
       "holds a free-surface level by adding water on top of its zone and taking it off");
   r.add(
       "outflow",

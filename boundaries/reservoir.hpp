@@ -30,14 +30,17 @@ template <int D>
 class Reservoir final : public FlowBoundary<D> {
  public:
   // lo, hi: the zone (its horizontal extent whole spacings, its top above any level asked for).
+  // tolerance: how far (m) the level may stray from the target before water is added or taken
+  // off; then as much as brings it back within half a particle's volume over the zone's area.
   Reservoir(std::string name, std::size_t layer, Vec<D> lo, Vec<D> hi, PiecewiseLinear target,
-            double dx)
+            double dx, double tolerance = 0.0)
       : name_(std::move(name)),
         layer_(layer),
         lo_(lo),
         hi_(hi),
         target_(std::move(target)),
-        dx_(dx) {
+        dx_(dx),
+        tolerance_(tolerance) {
     area_ = 1.0;
     columns_ = 1;
     for (int d = 0; d + 1 < D; ++d) {
@@ -46,6 +49,7 @@ class Reservoir final : public FlowBoundary<D> {
       columns_ *= static_cast<std::size_t>(per_axis_[d]);
     }
     particle_volume_ = std::pow(dx_, D);
+    band_ = std::max(0.5, tolerance_ * area_ / particle_volume_);
   }
 
   std::string name() const override { return name_; }
@@ -77,11 +81,12 @@ class Reservoir final : public FlowBoundary<D> {
       }
     }
     const double level = level_among(w, near_, surface_);
-    // In particles: add while more than half a particle short, remove while more than half over.
+    // In particles: once the level strays past the band (at least half a particle), add or
+    // remove what brings it back within half a particle.
     const double deficit = (target_.at(w.t) - level) * area_ / particle_volume_;
     std::vector<std::size_t> order(columns_);
     std::iota(order.begin(), order.end(), std::size_t{0});
-    if (deficit > 0.5) {
+    if (deficit > band_) {
       const auto n =
           std::min<std::size_t>(columns_, static_cast<std::size_t>(std::ceil(deficit - 0.5)));
       std::stable_sort(order.begin(), order.end(),
@@ -104,7 +109,7 @@ class Reservoir final : public FlowBoundary<D> {
         ch.add(layer_, {x, v, x[D - 1]});
         let_in_ += particle_volume_;
       }
-    } else if (deficit < -0.5) {
+    } else if (deficit < -band_) {
       const auto n =
           std::min<std::size_t>(columns_, static_cast<std::size_t>(std::ceil(-deficit - 0.5)));
       std::stable_sort(order.begin(), order.end(),
@@ -175,7 +180,7 @@ class Reservoir final : public FlowBoundary<D> {
   std::size_t layer_;
   Vec<D> lo_, hi_;
   PiecewiseLinear target_;
-  double dx_, area_ = 1.0, particle_volume_ = 0.0;
+  double dx_, tolerance_, band_ = 0.5, area_ = 1.0, particle_volume_ = 0.0;
   std::array<long, 3> per_axis_{1, 1, 1};
   std::size_t columns_ = 1;
   double let_in_ = 0.0, let_out_ = 0.0;

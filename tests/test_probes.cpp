@@ -71,6 +71,38 @@ TEST(Probes, FieldMeanIsVolumeWeighted) {
   EXPECT_EQ(none.sample(w), 0.0);
 }
 
+// Water losing head at a gradient of 0.5 downward (p = rho g (0.8 - 1.5 y)): the head over a
+// box is its volume-weighted mean, the same wherever the particles sit in it, and the gradient
+// between two boxes is the field's; no particle in the box reads NaN.
+TEST(Probes, HeadIsTheVolumeWeightedPiezometricHead) {
+  World<2> w;
+  w.dx = 0.01;
+  w.gravity = Vec<2>(0.0, -9.81);
+  const auto l = w.add_layer("water", true);
+  auto& L = w.layers[l];
+  for (int j = 0; j < 50; ++j)
+    for (int i = 0; i < 10; ++i) {
+      const double y = 0.005 + 0.01 * j;
+      // Every other particle twice the volume and 3 mm off its row: a mean of the rows' heads
+      // weighted by volume, not by count.
+      const double off = i % 2 == 0 ? 0.0 : 0.003;
+      L.push_back(Vec<2>(0.005 + 0.01 * i, y + off), Vec<2>::Zero(), 1.0, i % 2 == 0 ? 2.0 : 1.0);
+      L.p.back() = 1000.0 * 9.81 * (0.8 - 1.5 * (y + off));
+    }
+  HeadProbe<2> low("low", 0, Vec<2>(0.0, 0.1), Vec<2>(0.1, 0.2), 1000.0 * 9.81, Vec<2>(0.0, 1.0));
+  HeadProbe<2> high("high", 0, Vec<2>(0.0, 0.3), Vec<2>(0.1, 0.4), 1000.0 * 9.81, Vec<2>(0.0, 1.0));
+  double vh = 0.0, v = 0.0;  // the expected mean over the low box, by hand
+  for (std::size_t k = 0; k < L.size(); ++k)
+    if (L.x[k][1] >= 0.1 && L.x[k][1] <= 0.2) {
+      vh += 1.0 / L.rho[k] * (0.8 - 0.5 * L.x[k][1]);
+      v += 1.0 / L.rho[k];
+    }
+  EXPECT_NEAR(low.sample(w), vh / v, 1e-12);
+  EXPECT_NEAR((low.sample(w) - high.sample(w)) / 0.2, 0.5, 0.01);
+  HeadProbe<2> none("none", 0, Vec<2>(5.0, 5.0), Vec<2>(6.0, 6.0), 1000.0 * 9.81, Vec<2>(0.0, 1.0));
+  EXPECT_TRUE(std::isnan(none.sample(w)));
+}
+
 // A geostatic block: sigma_yy = -10 (0.5 - y) kPa/m, sigma_xy = 3 Pa; the mean over the top
 // 0.2 m is the stress at its middle depth.
 TEST(Probes, StressMeanOfOneComponentOverABox) {

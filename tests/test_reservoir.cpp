@@ -99,6 +99,10 @@ TEST(Reservoir, RefusesWhatItCannotHold) {
       "{name: r, model: reservoir, layer: sand, zone: {min: [0, 0.02], max: [0.2, 0.7]}, "
       "level: 0.3}",
       "sand");
+  fails(
+      "{name: r, model: reservoir, layer: water, zone: {min: [0, 0.02], max: [0.2, 0.7]}, "
+      "level: 0.3, tolerance: 0.02}",
+      "tolerance");
 }
 
 // A column of the zone that water has drifted out of, over its edge (against a wall, say): the
@@ -123,4 +127,31 @@ TEST(Reservoir, AddsAboveTheWaterBesideAnEmptiedColumn) {
   const auto& added = ch.additions(w.layer_index("water"));
   ASSERT_EQ(added.size(), 9u);  // 0.06 m short over 9 columns: one each
   for (const auto& p : added) EXPECT_GT(p.x[1], 0.3) << "at x = " << p.x[0];
+}
+
+// With a tolerance the reservoir leaves a level alone while it reads within it (the level
+// probe's own noise made the half-particle band add and take off water every few steps), and
+// once it strays further brings it back within half a particle. One particle on this 0.2 m
+// tank raises the level by dx^2 / 0.2 = 2 mm: the target 1.4 mm above the water is more than
+// half a particle short, within a 5 mm tolerance; 10 mm above is beyond it.
+TEST(Reservoir, ToleranceLeavesTheLevelAloneWithinIt) {
+  auto added = [](double level, const std::string& tolerance) {
+    auto cs = build_from_text(
+        tank("{name: tank_level, model: reservoir, layer: water, zone: {min: [0, 0.02], max: "
+             "[0.2, 0.7]}, level: " +
+             std::to_string(level) + tolerance + "}"),
+        "tank.yaml");
+    auto& w = cs->sim.world;
+    Reservoir<2>* res = nullptr;
+    for (auto& c : cs->sim.components)
+      if (c->name() == "tank_level") res = dynamic_cast<Reservoir<2>*>(c.get());
+    EXPECT_NE(res, nullptr);
+    ParticleChanges<2> ch;
+    ch.reset(w.layers.size());
+    res->exchange(w, ch);
+    return ch.additions(w.layer_index("water")).size();
+  };
+  EXPECT_EQ(added(0.3014, ""), 1u);
+  EXPECT_EQ(added(0.3014, ", tolerance: 0.005"), 0u);
+  EXPECT_EQ(added(0.31, ", tolerance: 0.005"), 5u);
 }

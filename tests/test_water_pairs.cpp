@@ -71,6 +71,28 @@ TEST(WaterPairs, PoreFormUsesMixtureVolumesAndTheIntrinsicDensity) {
   EXPECT_NEAR(acc.drho, t.L.rho[0] * vol_j * (t.L.v[0] - t.L.v[1]).dot(pr.grad_w), 1e-12);
 }
 
+// pore_continuity: mass: the partial density's rate is the time derivative of the kernel sum of
+// the water's mass, d/dt sum_j m_j W(x_i - x_j) = sum_j m_j v_ij . grad W, whatever the volumes
+// (a particle of the free water above a plug carries 2.5 times the mass of the pore water's).
+TEST(WaterPairs, PoreMassContinuityIsTheRateOfTheKernelSumOfMass) {
+  TwoParticles t;
+  t.prm.pore_mass_continuity = true;
+  const PoreWaterPairs<2, true> pairs{t.context()};
+  const auto acc = t.on(0, pairs);
+  const double dt = 1e-7;
+  auto mass_sum = [&](double time) {
+    const Vec<2> xi = t.L.x[0] + time * t.L.v[0], xj = t.L.x[1] + time * t.L.v[1];
+    return t.L.m[1] * t.kernel.w((xi - xj).norm());
+  };
+  const double rate = (mass_sum(dt) - mass_sum(-dt)) / (2.0 * dt);
+  EXPECT_NEAR(acc.drho, rate, 1e-6 * std::abs(rate));
+  EXPECT_GT(std::abs(rate), 0.0);
+  // The mixture-volume form differs here: the two particles' densities differ.
+  t.prm.pore_mass_continuity = false;
+  const PoreWaterPairs<2, true> volume_form{t.context()};
+  EXPECT_GT(std::abs(t.on(0, volume_form).drho - rate), 1e-3 * std::abs(rate));
+}
+
 TEST(WaterPairs, DummyWallFormsHaveNoXsphAndSlipWhenAsked) {
   TwoParticles t;
   const auto free_fluid = t.on(0, FreeWaterPairs<2, true>{t.context()});

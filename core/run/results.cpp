@@ -133,6 +133,30 @@ class Maximum final : public Result {
   double from_;
 };
 
+// Time mean of a probe, or of the difference of two, over from <= t <= to, times a scale (the
+// steady flux through a permeameter; the head lost between two piezometers over their distance).
+class TimeMean final : public Result {
+ public:
+  TimeMean(std::string n, std::string a, std::string b, double from, double to, double scale)
+      : Result(std::move(n)), a_(a), b_(b), from_(from), to_(to), scale_(scale) {}
+  double evaluate(const ProbeSeries& s) const override {
+    const auto& a = s.of(a_);
+    const std::vector<double>* b = b_.empty() ? nullptr : &s.of(b_);
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t k = 0; k < s.t.size(); ++k)
+      if (s.t[k] >= from_ && s.t[k] <= to_) {
+        sum += a[k] - (b ? (*b)[k] : 0.0);
+        ++count;
+      }
+    return count ? scale_ * sum / count : NAN;
+  }
+
+ private:
+  std::string a_, b_;
+  double from_, to_, scale_;
+};
+
 // RMS of the relative difference to a reference table, in scaled time and value
 // (T = t * time_scale, Z = value * value_scale), over reference points with T <= until.
 class ReferenceRms final : public Result {
@@ -207,10 +231,42 @@ void register_results(ResultRegistry& r) {
         auto n = c.string("name");
         auto p = probe_name(c, "probe", probes);
         const double from = c.number("from", 0.0, geosph::Range::non_negative());
+        c.done();
         return std::make_unique<Maximum>(n, p, from);
       },
       {ParamSpec::word("probe", "the probe"), {"from", "s", 0.0, 0.0, 1e300, "from this time"}},
       "largest value of a probe for t >= from");
+  r.add(
+      "mean",
+      [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+        c.string("model");
+        auto n = c.string("name");
+        std::string a, b;
+        if (c.has("of") == c.has("probe")) c.fail("probe", "give either probe or of: [a, b]");
+        if (c.has("probe")) {
+          a = probe_name(c, "probe", probes);
+        } else {
+          const auto of = c.words("of");
+          if (of.size() != 2) c.fail("of", "expected two probe names [a, b]");
+          for (const auto& p : of)
+            if (std::find(probes.begin(), probes.end(), p) == probes.end())
+              c.fail("of", "no probe named '" + p + "'" + did_you_mean(p, probes));
+          a = of[0];
+          b = of[1];
+        }
+        const double from = c.number("from", 0.0, geosph::Range::non_negative());
+        const double to = c.number("to", 1e300, geosph::Range::non_negative());
+        if (!(to > from)) c.fail("to", "must be after from");
+        const double scale = c.number("scale", 1.0);
+        c.done();
+        return std::make_unique<TimeMean>(n, a, b, from, to, scale);
+      },
+      {ParamSpec::word("probe", "the probe (or of)", "none: of"),
+       ParamSpec::words("of", "two probes [a, b]: the mean of a - b", "none: probe"),
+       {"from", "s", 0.0, 0.0, 1e300, "from this time"},
+       {"to", "s", 1e300, 0.0, 1e300, "to this time (default: the end)"},
+       {"scale", "-", 1.0, -1e300, 1e300, "the mean times this (1 / distance: a gradient)"}},
+      "time mean of a probe, or of the difference of two, over from..to, times scale");
   r.add(
       "reference_rms",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {

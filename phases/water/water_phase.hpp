@@ -43,6 +43,10 @@ struct WaterParameters {
   // water at rest carries 1/1.0105 of the hydrostatic gradient, and a seepage gradient reads
   // about 0.01 too high against the flux it drives (opt-in: docs/VALIDATION.md, Darcy plug).
   bool normalised_pressure_gradient = false;
+  // Pore water: continuity as sum_j m_j v_ij . grad W (the time derivative of the kernel sum of
+  // the water's mass, itself a kernel sum like the porosity the coupling interpolates) instead
+  // of rho_i sum_j V_j v_ij . grad W.
+  bool pore_mass_continuity = false;
 };
 
 template <int D>
@@ -304,7 +308,7 @@ struct PoreWaterPairs {
     const double vx = vij.dot(pr.xij);
     if (vx < 0.0 && (Fluid || prm.wall_no_slip))
       acc.a -= vol_j * monaghan_rho_pi(vx, pr.r, c.h, c.c0, prm.alpha, prm.beta) * pr.grad_w;
-    acc.drho += rho_i * vol_j * vij.dot(pr.grad_w);
+    acc.drho += (prm.pore_mass_continuity ? o.m[j] : rho_i * vol_j) * vij.dot(pr.grad_w);
     if constexpr (Fluid) {
       acc.shift -= prm.xsph * vol_j * pr.w * vij;
       if (prm.density_diffusion > 0.0) {

@@ -386,6 +386,39 @@ class DarcyFluxProbe final : public Probe<D> {
   Vec<D> lo_, hi_;
 };
 
+// Piezometric head of a fluid layer over a box: the volume-weighted mean of p / (rho_w g) + z
+// (m), z the height along -gravity, rho_w the reference density: a piezometer whose reading is
+// averaged across the box, so that the particles' pressure noise at one point does not decide it.
+template <int D>
+class HeadProbe final : public Probe<D> {
+ public:
+  HeadProbe(std::string name, std::size_t layer, Vec<D> lo, Vec<D> hi, double specific_weight,
+            Vec<D> up)
+      : Probe<D>(std::move(name)),
+        layer_(layer),
+        lo_(lo),
+        hi_(hi),
+        specific_weight_(specific_weight),
+        up_(up) {}
+  double sample(const World<D>& w) const override {
+    const auto& L = w.layers[layer_];
+    double head = 0.0, volume = 0.0;
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      if (!inside_box<D>(L.x[i], lo_, hi_)) continue;
+      const double vol = L.m[i] / L.rho[i];
+      head += vol * (L.p[i] / specific_weight_ + L.x[i].dot(up_));
+      volume += vol;
+    }
+    return volume > 0.0 ? head / volume : NAN;
+  }
+
+ private:
+  std::size_t layer_;
+  Vec<D> lo_, hi_;
+  double specific_weight_;  // rho_w g, N/m^3
+  Vec<D> up_;               // unit vector against gravity
+};
+
 template <int D>
 class OutsideCountProbe final : public Probe<D> {
  public:

@@ -278,6 +278,24 @@ void register_probes(ProbeRegistry<D>& r) {
       "volume-weighted mean of a stress component of a soil layer over a box (its effective "
       "stress), Pa, tension positive");
   r.add(
+      "head",
+      [](const Config& c, const World<D>& w) -> Ptr {
+        const auto layer = probe_layer(c, w);
+        const Vec<D> lo = c.vec<D>("min"), hi = c.vec<D>("max");
+        for (int d = 0; d < D; ++d)
+          if (!(hi[d] > lo[d])) c.fail("max", "must be above min on every axis");
+        const double rho = c.number("density", 1000.0, Range::positive());
+        const double g = w.gravity.norm();
+        if (!(g > 0.0)) c.fail("model", "a head needs gravity (the case's gravity is zero)");
+        return std::make_unique<HeadProbe<D>>(c.string("name"), layer, lo, hi, rho * g,
+                                              -w.gravity / g);
+      },
+      {ParamSpec::vector("min", "m", "D", "box corner"),
+       ParamSpec::vector("max", "m", "D", "the box's other corner"),
+       {"density", "kg/m^3", 1000.0, 0.0, 1e300, "rho_w of p / (rho_w g)"}},
+      "piezometric head p / (rho_w g) + z of a fluid layer, volume-weighted over a box (a "
+      "piezometer averaged across it), m; NaN while the box holds none of the layer");
+  r.add(
       "darcy_flux",
       [](const Config& c, const World<D>& w) -> Ptr {
         const auto layer = probe_layer(c, w);

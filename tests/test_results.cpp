@@ -1,0 +1,50 @@
+// Case results from probe series: the time mean of a probe or of a difference of two, over a
+// window and scaled (a permeameter's flux and gradient), and its errors.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/run/results.hpp"
+
+using namespace geosph;
+
+namespace {
+ProbeSeries two_probes() {
+  ProbeSeries s;
+  s.names = {"upper", "lower"};
+  s.values.resize(2);
+  for (int k = 0; k <= 10; ++k) {
+    s.t.push_back(k / 10.0);
+    s.values[0].push_back(1.0 + k / 10.0);  // 1 .. 2
+    s.values[1].push_back(0.5);
+  }
+  return s;
+}
+std::unique_ptr<Result> make(const std::string& yaml) {
+  ResultRegistry r{"result"};
+  register_results(r);
+  const Config c = Config::load_string(yaml, "results.yaml");
+  return r.create(c.string("model"), c, {"upper", "lower"});
+}
+}  // namespace
+
+TEST(Results, MeanOverAWindowOfAProbeOrOfADifference) {
+  const ProbeSeries s = two_probes();
+  // Samples at t = 0.3 .. 0.6: values 1.3 .. 1.6.
+  EXPECT_NEAR(make("{name: a, model: mean, probe: upper, from: 0.3, to: 0.6}")->evaluate(s), 1.45,
+              1e-12);
+  // (upper - lower) / 0.2 over the whole run: (1.5 - 0.5) / 0.2.
+  EXPECT_NEAR(make("{name: g, model: mean, of: [upper, lower], scale: 5}")->evaluate(s), 5.0,
+              1e-12);
+  EXPECT_TRUE(std::isnan(make("{name: e, model: mean, probe: upper, from: 2}")->evaluate(s)));
+}
+
+TEST(Results, MeanRefusesWhatItCannotAverage) {
+  for (const char* bad :
+       {"{name: a, model: mean}", "{name: a, model: mean, probe: upper, of: [upper, lower]}",
+        "{name: a, model: mean, probe: uper}", "{name: a, model: mean, of: [upper]}",
+        "{name: a, model: mean, probe: upper, from: 0.5, to: 0.2}",
+        "{name: a, model: mean, probe: upper, form: 0.5}",
+        "{name: a, model: maximum, probe: upper, form: 0.5}"})
+    EXPECT_THROW(make(bad), ConfigError) << bad;
+}
