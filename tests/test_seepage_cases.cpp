@@ -196,6 +196,55 @@ TEST(DarcyPlug, DISABLED_WholePlugLosesItsHeadEvenlyAndPassesKTimesI) {
   }
 }
 
+// Ergun's k and b at the plug's porosity 0.4 for grains of diameter d (m), water of 1 mPa s.
+struct ErgunLawAt {
+  double k, b;
+};
+ErgunLawAt ergun_at(double d) {
+  const double n = 0.4, g = 9.81;
+  return {1000.0 * g * n * n * n * d * d / (150.0 * 1e-3 * (1 - n) * (1 - n)),
+          1.75 * (1 - n) / (g * n * n * n * d)};
+}
+
+// The Ergun permeameter (cases/ergun_permeameter; REFERENCES 4): the head lost across the plug's
+// middle half follows i = q / k + b q^2 within 5 % (the figure), at a particle Reynolds
+// number rho_w q d / mu near 10 (d = 1 mm, b q^2 a sixth of i) and near 100 (d = 3 mm, two
+// thirds of i). Coarse: dx = 0.02 (26 s a run; docs/VALIDATION.md has dx = 0.01 and the sweep
+// from Re = 0.1).
+TEST(ErgunPermeameter, HeadLossFollowsErgunIntoTheInertialRegime) {
+  for (const double d : {0.001, 0.003}) {
+    const auto r = run_seepage_case(
+        "ergun_permeameter/ergun_permeameter.yaml",
+        {"particles.dx=0.02", "couplings.0.law.grain_diameter=" + std::to_string(d)},
+        "ergun_" + std::to_string(d));
+    const double q = r.results.at("flux"), i = r.results.at("gradient");
+    const ErgunLawAt law = ergun_at(d);
+    EXPECT_NEAR((q / law.k + law.b * q * q) / i, 1.0, 0.05) << "d = " << d;
+    const double reynolds = 1000.0 * q * d / 1e-3;
+    EXPECT_GT(reynolds, d < 0.002 ? 5.0 : 50.0) << "d = " << d;
+    EXPECT_GT(law.b * q * q / i, d < 0.002 ? 0.1 : 0.5) << "the inertial term's share";
+  }
+}
+
+// The same plug with Darcy's law (k of 1 mm grains, the head held for the Ergun run's flux):
+// the head falls as q / k within 2 % (the "Darcy linear"; REFERENCES 4). Red at this
+// dx = 0.02: q / (k i) = 1.041 (the Darcy plug's inside reads 1.044 there); at dx = 0.01 it is
+// 1.000 / 0.998 / 1.009 for k = 4.7e-4 / 2.9e-3 / 1.2e-2 m/s, but 0.864 at k = 0.105 (Re 88;
+// docs/VALIDATION.md, Ergun permeameter).
+TEST(ErgunPermeameter, DISABLED_DarcysLawGivesALinearHeadLoss) {
+  const double k = ergun_at(0.001).k;
+  const auto r = run_seepage_case(
+      "ergun_permeameter/ergun_permeameter.yaml",
+      {"particles.dx=0.02",
+       "couplings.0.law={model: darcy, hydraulic_conductivity: " + std::to_string(k) + "}",
+       "boundaries.1.level=0.764", "phases.0.blocks.0.head=0.764", "phases.0.blocks.1.head=0.764",
+       "phases.0.blocks.2.max=[0.3, 0.76]", "phases.0.blocks.3.head=[[0.3, 0.764], [0.7, 1.1]]"},
+      "ergun_darcy");
+  const double q = r.results.at("flux"), i = r.results.at("gradient");
+  EXPECT_NEAR(q / (k * i), 1.0, 0.02);
+  EXPECT_GT(i, 0.7);  // driven: most of the held 0.336 m is lost in the plug
+}
+
 // Upward flow through a sand bed (cases/critical_gradient; REFERENCES 4): the bed lifts (its
 // surface 2 mm above where it stood) at i within 10 % of i_c = (Gs - 1)(1 - n) = 1.0725, i the
 // mean over the 0.2 s before of the head lost between 0.1 m below and above the bed over its
