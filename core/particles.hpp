@@ -17,6 +17,11 @@ inline const std::string kXsphVelocity = "xsph_velocity";
 // Volume fraction of pores (1 in free fluid): a fluid layer in a porous medium carries its partial
 // density rho = n rho_intrinsic where it carries this field.
 inline const std::string kPorosity = "porosity";
+// Pore water's volume flux n v_w and the porosity's rate at a fixed point, dn/dt = div((1 - n)
+// v_s), at each water particle: set by a coupling where the water's continuity takes the
+// divergence of the mixture's volume flux, n v_w + (1 - n) v_s.
+inline const std::string kWaterFlux = "water_flux";
+inline const std::string kPorosityRate = "porosity_rate";
 
 template <int D>
 class ParticleSet {

@@ -20,9 +20,10 @@ void register_phases(PhaseRegistry<D>& r) {
        ParamSpec::choice("pore_pressure_gradient", {"plain", "normalised"}, "plain",
                          "pore water's pressure force divided by the kernel's first moment where "
                          "it is above 1, so that a linear pressure field has its own gradient"),
-       ParamSpec::choice("pore_continuity", {"volume", "mass"}, "volume",
-                         "pore water's continuity: rho_i sum_j V_j v_ij . grad W, or sum_j m_j "
-                         "v_ij . grad W (the rate of the kernel sum of the water's mass)"),
+       ParamSpec::choice("pore_continuity", {"volume", "mass", "mixture_flux"}, "volume",
+                         "pore water's continuity: rho_i sum_j V_j v_ij . grad W, sum_j m_j v_ij "
+                         ". grad W (the rate of the kernel sum of the water's mass), or the "
+                         "intrinsic density from the divergence of n v_w + (1 - n) v_s"),
        ParamSpec::choice("density_diffusion_gradient", {"hydrostatic", "renormalised"},
                          "hydrostatic",
                          "what the diffusion leaves alone: rho0 g / c0^2 (Molteni & Colagrossi) or "

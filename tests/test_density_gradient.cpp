@@ -78,8 +78,8 @@ TEST(DensityGradient, RenormalisedDiffusionLeavesALinearPorePressureAlone) {
   prm.xsph = 0.0;
   prm.density_diffusion = 0.1;
   auto diffusion = [&](std::size_t i, const Vec<2>* gradient) {
-    const WaterPairContext<2> c{&L,   &prm,  L.scalar(kPorosity).data(), gradient, gravity, 0.13,
-                                20.0, 1000.0};
+    const WaterPairContext<2> c{
+        &L, &prm, L.scalar(kPorosity).data(), nullptr, gradient, gravity, 0.13, 20.0, 1000.0};
     const PoreWaterPairs<2, true> pairs{c};
     WaterAcc<2> acc;
     const Vec<2> xi = L.x[i];

@@ -125,6 +125,13 @@ TEST(Restart, SeepageRunContinuesBitForBit) {
         {"time.end=0.15", "output.frame_interval=0.05", "output.checkpoint_interval=0.05",
          "output.checkpoints_kept=10", "couplings.seepage.implicit_drag=" + drag},
         "particles.dx=0.04", "seepage_" + drag);
+  // The mixture-flux continuity rescales the partial density by the porosity's change since the
+  // last evaluation: the checkpoint's porosity must be the one that evaluation left.
+  expect_restart_bit_for_bit(
+      "submerged_soil/submerged_soil.yaml",
+      {"time.end=0.15", "output.frame_interval=0.05", "output.checkpoint_interval=0.05",
+       "output.checkpoints_kept=10", "phases.water.pore_continuity=mixture_flux"},
+      "particles.dx=0.04", "seepage_mixture_flux");
 }
 
 TEST(Restart, WrongCheckpointIsAClearError) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "apps/case/case_builder.hpp"
 #include "phases/couplings/kozeny_carman_law.hpp"
@@ -200,4 +201,48 @@ TEST(SeepageLaws, KozenyCarmanFromTheGrainSizeOrScaledFromAReference) {
       EXPECT_NE(std::string(e.what()).find("couplings.0.law"), std::string::npos) << e.what();
     }
   }
+}
+
+// pore_continuity: mixture_flux: the coupling sets n v_w and the porosity's rate at a fixed
+// point, dn/dt = sum_j V_j (1 - n_j) v_j . grad W (which a finite difference of the interpolated
+// porosity under the soil's motion matches), and carries each water particle's partial density
+// along its porosity's change, its intrinsic density unchanged.
+TEST(SeepageCoupling, MixtureFluxContinuityFollowsThePorosity) {
+  std::string text = case_text("{model: darcy, hydraulic_conductivity: 1.0e-3}");
+  const std::string water = "model: water,";
+  text.replace(text.find(water), water.size(), "model: water, pore_continuity: mixture_flux,");
+  Lattice t;
+  t.cs = build_case<2>(Config::load_string(text, "lattice.yaml"), builtin_registries<2>());
+  for (auto& c : t.cs->sim.components)
+    if (auto* s = dynamic_cast<SeepageCoupling<2>*>(c.get())) t.seepage = s;
+  t.water = t.cs->sim.world.layer_index("water");
+  t.soil = t.cs->sim.world.layer_index("soil");
+  t.cs->sim.initialize();
+  auto& w = t.cs->sim.world;
+  auto& W = w.layers[t.water];
+  auto& S = w.layers[t.soil];
+  std::function<void(World<2>&)> water_side;
+  for (auto& stage : t.seepage->stages(w))
+    if (stage.name == "seepage: porosity and drag at the water") water_side = stage.run;
+  ASSERT_TRUE(water_side);
+  // The soil squeezed toward x = 0.5 (v_s = -0.2 (x - 0.5)) and the water's partial density kept.
+  for (std::size_t j = 0; j < S.size(); ++j) S.v[j] = Vec<2>(-0.2 * (S.x[j][0] - 0.5), 0.0);
+  water_side(w);
+  const std::vector<double> n0 = W.scalar(kPorosity), rho0 = W.rho, rate = W.scalar(kPorosityRate);
+  const double dt = 1e-5;
+  for (std::size_t j = 0; j < S.size(); ++j) S.x[j] += dt * S.v[j];
+  w.neighbours.rebuild(w.layers, kernel_support(w.kernel));
+  water_side(w);
+  int checked = 0;
+  for (std::size_t i = 0; i < W.size(); ++i) {
+    if (!t.interior(W.x[i])) continue;
+    ++checked;
+    const double n1 = W.scalar(kPorosity)[i];
+    EXPECT_NEAR((n1 - n0[i]) / dt, rate[i], 1e-3 * std::abs(rate[i]) + 1e-9) << i;
+    EXPECT_NEAR(W.rho[i] / n1, rho0[i] / n0[i], 1e-12 * rho0[i] / n0[i]) << i;
+    EXPECT_NEAR(W.vector(kWaterFlux)[i][0], n1 * W.v[i][0], 1e-15);
+    // Squeezed at a rate div v_s = -0.2, the solid fraction 0.6 grows: dn/dt = -0.12.
+    EXPECT_NEAR(rate[i], -0.12, 0.005) << i;
+  }
+  EXPECT_EQ(checked, 16);
 }

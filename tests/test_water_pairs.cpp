@@ -28,7 +28,7 @@ struct TwoParticles {
   }
   WaterPairContext<2> context() const {
     const Vec<2> g(0, -9.81);
-    return {&L, &prm, L.scalar(kPorosity).data(), nullptr, g, 0.13, 20.0, 1000.0};
+    return {&L, &prm, L.scalar(kPorosity).data(), nullptr, nullptr, g, 0.13, 20.0, 1000.0};
   }
   template <class Pairs>
   WaterAcc<2> on(std::size_t i, const Pairs& pairs) const {
@@ -91,6 +91,23 @@ TEST(WaterPairs, PoreMassContinuityIsTheRateOfTheKernelSumOfMass) {
   t.prm.pore_mass_continuity = false;
   const PoreWaterPairs<2, true> volume_form{t.context()};
   EXPECT_GT(std::abs(t.on(0, volume_form).drho - rate), 1e-3 * std::abs(rate));
+}
+
+// pore_continuity: mixture_flux: the pair's part of the intrinsic density's rate is (rho_i / n_i)
+// V_j (F_i - F_j) . grad W with F = n v_w the coupling sets (a dummy wall's F its velocity).
+TEST(WaterPairs, MixtureFluxContinuityTakesTheDivergenceOfTheWatersFlux) {
+  TwoParticles t;
+  const std::vector<Vec<2>> flux{Vec<2>(0.03, -0.01), Vec<2>(-0.02, 0.04)};
+  WaterPairContext<2> c = t.context();
+  c.water_flux = flux.data();
+  const PoreWaterPairs<2, true> pairs{c};
+  const auto pr = t.pair(0, 1);
+  const double vol_j = t.L.m[1] / t.L.rho[1];
+  EXPECT_NEAR(t.on(0, pairs).drho, t.L.rho[0] / 0.4 * vol_j * (flux[0] - flux[1]).dot(pr.grad_w),
+              1e-12);
+  const PoreWaterPairs<2, false> wall{c};
+  EXPECT_NEAR(t.on(0, wall).drho, t.L.rho[0] / 0.4 * vol_j * (flux[0] - t.L.v[1]).dot(pr.grad_w),
+              1e-12);
 }
 
 TEST(WaterPairs, DummyWallFormsHaveNoXsphAndSlipWhenAsked) {

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "core/pair_loop.hpp"
+#include "core/time_level.hpp"
 #include "core/world.hpp"
 #include "phases/couplings/pair_drag_solve.hpp"
 #include "phases/couplings/seepage_law.hpp"
@@ -87,12 +88,20 @@ class SeepageCoupling final : public Component<D> {
                  fields_of(soil, {"rho"}),
                  law_writes,
                  [this](World<D>& world) { resistance(world); }};
+    // Where the water's continuity takes the mixture's flux, this stage also carries the
+    // water's partial density along the porosity's change and sets the flux.
+    const bool flux = w.layers[water_].has_vector(kWaterFlux);
+    std::vector<std::string> at_water_writes{water + "." + kPorosity, "seepage.water_drag"};
+    if (flux)
+      for (const char* f : {"rho", "density_previous", "water_flux", "porosity_rate"})
+        at_water_writes.push_back(water + "." + f);
     Stage<D> at_water{"seepage: porosity and drag at the water",
                       water,
                       {},
                       {},
-                      fields_of(water, {"x"}),
-                      {water + "." + kPorosity, "seepage.water_drag"},
+                      fields_of(water, flux ? std::vector<std::string>{"x", "v", "rho"}
+                                            : std::vector<std::string>{"x"}),
+                      at_water_writes,
                       [this](World<D>& world) { water_side(world); }};
     std::vector<std::string> at_soil_particles{"x", "v", "m", "rho", kHydraulicConductivity};
     if (inertial_) at_soil_particles.push_back(kInertialCoefficient);
@@ -161,8 +170,21 @@ class SeepageCoupling final : public Component<D> {
       pairs_.partners.resize(Wt.owned());
       extend_.resize(Wt.owned());
     }
-    const WaterSide in{Wt.scalar(kPorosity), water_drag_, p_.water_porosity,
-                       pairs ? pairs_.partners.data() : nullptr, pairs ? extend_.data() : nullptr};
+    const bool flux = Wt.has_vector(kWaterFlux);
+    const std::string previous = previous_name("rho");
+    const MixtureFluxOut flux_out{
+        flux ? Wt.vector(kWaterFlux).data() : nullptr,
+        flux ? Wt.scalar(kPorosityRate).data() : nullptr,
+        Wt.rho.data(),
+        flux && Wt.has_scalar(previous) ? Wt.scalar(previous).data() : nullptr,
+        Wt.v.data(),
+        std::min(rescale_below_, Wt.owned())};
+    const WaterSide in{Wt.scalar(kPorosity),
+                       water_drag_,
+                       p_.water_porosity,
+                       pairs ? pairs_.partners.data() : nullptr,
+                       pairs ? extend_.data() : nullptr,
+                       flux_out};
     using FromSoil = typename WaterSide::template FromSoil<Inertial>;
     const FromSoil from_soil{&Wt,
                              darcy_factor_.data(),
@@ -258,7 +280,9 @@ class SeepageCoupling final : public Component<D> {
 
  private:
   void partial_density(World<D>& w, std::size_t first) {
+    rescale_below_ = first;  // the particles from `first` on are placed at the intrinsic density
     water_side(w);
+    rescale_below_ = static_cast<std::size_t>(-1);
     auto& Wt = w.layers[water_];
     const auto& n = Wt.scalar(kPorosity);
     for (std::size_t i = first; i < Wt.size(); ++i) {
@@ -391,11 +415,25 @@ class SeepageCoupling final : public Component<D> {
   // continue the soil into themselves (the solid sum over 1 - wall cover; the drag as though
   // the wall were soil): without it the porosity rises at a base, the drag there is a kernel's
   // deficit weaker and the water short-cuts along the wall.
+  // The water's continuity on the mixture's flux: n v_w of each water particle and the rate of
+  // its interpolated porosity at a fixed point, dn/dt = div((1 - n) v_s) = sum_j V_j (1 - n_j)
+  // v_j . grad W (over 1 - wall cover, as n), and its partial density (and the time scheme's copy
+  // of the step's start) carried along the porosity's change by n_new / n_old, for the particles
+  // below `rescale_below` (those added since the last step take theirs from the phase).
+  struct MixtureFluxOut {
+    Vec<D>* flux;  // n v_w; null: the water's own continuity
+    double* porosity_rate;
+    double* rho;
+    double* rho_previous;  // null where the scheme keeps none
+    const Vec<D>* v;
+    std::size_t rescale_below;
+  };
   struct WaterSide {
     static constexpr double kLeastOpenCover = 0.25;  // a corner's: 3/4 of the kernel in walls
     struct Acc {
       double solid = 0.0, darcy = 0.0, inertial = 0.0, soil_cover = 0.0, wall_cover = 0.0;
       Vec<D> darcy_v = Vec<D>::Zero(), inertial_v = Vec<D>::Zero();
+      double porosity_rate = 0.0;
       std::uint32_t partners = 0;
     };
     std::vector<double>& porosity;
@@ -403,6 +441,7 @@ class SeepageCoupling final : public Component<D> {
     bool water_porosity;
     std::uint32_t* partners;  // soil partners of each water particle; null unless pair solve
     double* extend;           // the wall's extension of the drag; null unless pair solve
+    MixtureFluxOut mixture;
     Acc initialize(std::size_t) const { return {}; }
     template <bool Inertial>
     struct FromSoil {
@@ -417,6 +456,7 @@ class SeepageCoupling final : public Component<D> {
         const double vw = o.m[j] / o.rho[j] * pr.w;
         ++acc.partners;
         acc.soil_cover += vw;
+        acc.porosity_rate += o.m[j] / grain_density * o.v[j].dot(pr.grad_w);
         acc.solid += vw * o.rho[j] / grain_density;  // V_j (1 - n_j) W, 1 - n_j = rho_j / rho_s
         const double n = 1.0 - o.rho[j] / grain_density;
         const double weight = water_porosity ? vw : n * n * vw;
@@ -443,6 +483,16 @@ class SeepageCoupling final : public Component<D> {
       // counted as soil to not, took 24 % off n rho_w's intrinsic density at once).
       const double solid = acc.solid / std::max(1.0 - acc.wall_cover, kLeastOpenCover);
       const double n = std::clamp(1.0 - solid, 0.01, 1.0);
+      if (mixture.flux) {
+        if (i < mixture.rescale_below && porosity[i] > 0.0) {
+          const double r = n / porosity[i];
+          mixture.rho[i] *= r;
+          if (mixture.rho_previous) mixture.rho_previous[i] *= r;
+        }
+        mixture.flux[i] = n * mixture.v[i];
+        mixture.porosity_rate[i] =
+            acc.porosity_rate / std::max(1.0 - acc.wall_cover, kLeastOpenCover);
+      }
       porosity[i] = n;
       const double m = water_porosity ? n : 1.0;  // the pair's n, if not the soil particle's
       const double c = acc.darcy + m * acc.inertial;
@@ -512,8 +562,9 @@ class SeepageCoupling final : public Component<D> {
   bool inertial_;
   std::vector<double> porosity_, darcy_factor_;  // of the soil particles, from the law stage
   std::vector<Drag> soil_drag_, water_drag_;     // rate evaluation -> implicit_velocity
-  PairDragSolve<D> pairs_;                       // momentum_conserving: K_ij -> implicit_velocity
-  std::vector<double> extend_;                   // of the water particles, for the pair solve
+  std::size_t rescale_below_ = static_cast<std::size_t>(-1);  // see MixtureFluxOut
+  PairDragSolve<D> pairs_;      // momentum_conserving: K_ij -> implicit_velocity
+  std::vector<double> extend_;  // of the water particles, for the pair solve
   int iterations_ = 0;
 };
 

@@ -47,6 +47,12 @@ struct WaterParameters {
   // the water's mass, itself a kernel sum like the porosity the coupling interpolates) instead
   // of rho_i sum_j V_j v_ij . grad W.
   bool pore_mass_continuity = false;
+  // Pore water: the intrinsic density from the divergence of the mixture's volume flux n v_w +
+  // (1 - n) v_s, drho_i = -(rho_i / n_i) (sum_j V_j (F_j - F_i) . grad W + dn/dt) with F = n v_w,
+  // while the coupling carries the partial density along each change of the porosity it
+  // interpolates: the flux is smooth through a soil body's face and the ripple of its lattice,
+  // where v_w is not.
+  bool mixture_flux_continuity = false;
 };
 
 template <int D>
@@ -83,7 +89,13 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
   }
 
   // The water layer carries the XSPH velocity correction (the drift adds it).
-  void declare_fields(ParticleSet<D>& L) const { L.add_vector(kXsphVelocity); }
+  void declare_fields(ParticleSet<D>& L) const {
+    L.add_vector(kXsphVelocity);
+    if (params_.mixture_flux_continuity) {
+      L.add_vector(kWaterFlux);
+      L.add_scalar(kPorosityRate);
+    }
+  }
 
   // Pore water: the layer carries the porosity (1 in free water), set by a coupling each step.
   void make_porous() override { porous_ = true; }
@@ -123,6 +135,7 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
                          [this](World<D>& world) { rates(world); }};
     std::vector<std::string> at_water{"x", "v", "m", "rho", "p"};
     if (porous_) at_water.push_back(kPorosity);
+    if (porous_ && params_.mixture_flux_continuity) at_water.push_back(kWaterFlux);
     if (renormalised()) at_water.push_back(kDensityGradient);
     rates_stage.from(me, at_water);
     for (std::size_t k : dummy_walls_)
@@ -224,12 +237,15 @@ struct WaterRates {
   ParticleSet<D>& self;
   std::vector<Vec<D>>& xsph;  // the layer's XSPH velocity correction
   Vec<D> gravity;
-  bool normalise;  // the pore pressure force by the kernel's first moment above 1
+  bool normalise;               // the pore pressure force by the kernel's first moment above 1
+  const double* porosity;       // pore water with mixture_flux_continuity; else null
+  const double* porosity_rate;  // dn/dt at a fixed point, with it
   WaterAcc<D> initialize(std::size_t) const { return {}; }
   void update(std::size_t i, const WaterAcc<D>& acc) const {
     const double moment = normalise ? std::max(1.0, acc.moment / D) : 1.0;
     self.a[i] += acc.a + acc.pressure / moment + gravity;
     self.drho[i] += acc.drho;
+    if (porosity_rate) self.drho[i] -= self.rho[i] / porosity[i] * porosity_rate[i];
     xsph[i] += acc.shift;
   }
 };
@@ -240,6 +256,7 @@ struct WaterPairContext {
   const ParticleSet<D>* self;
   const WaterParameters* prm;
   const double* porosity;          // pore water: the layer's porosity; else null
+  const Vec<D>* water_flux;        // pore water, mixture_flux_continuity: n v_w; else null
   const Vec<D>* density_gradient;  // renormalised delta-SPH: the layer's; else null
   Vec<D> gravity;
   double h, c0, rho0;
@@ -308,7 +325,12 @@ struct PoreWaterPairs {
     const double vx = vij.dot(pr.xij);
     if (vx < 0.0 && (Fluid || prm.wall_no_slip))
       acc.a -= vol_j * monaghan_rho_pi(vx, pr.r, c.h, c.c0, prm.alpha, prm.beta) * pr.grad_w;
-    acc.drho += (prm.pore_mass_continuity ? o.m[j] : rho_i * vol_j) * vij.dot(pr.grad_w);
+    if (c.water_flux) {
+      const Vec<D> flux_j = Fluid ? c.water_flux[j] : o.v[j];  // a wall: n = 1
+      acc.drho += rho_i / n_i * vol_j * (c.water_flux[i] - flux_j).dot(pr.grad_w);
+    } else {
+      acc.drho += (prm.pore_mass_continuity ? o.m[j] : rho_i * vol_j) * vij.dot(pr.grad_w);
+    }
     if constexpr (Fluid) {
       acc.shift -= prm.xsph * vol_j * pr.w * vij;
       if (prm.density_diffusion > 0.0) {
@@ -338,11 +360,17 @@ struct RepulsivePairs {
 template <int D>
 void WaterPhase<D>::rates(World<D>& w) {
   auto& L = w.layers[layer_];
-  const WaterRates<D> dest{L, L.vector(kXsphVelocity), w.gravity,
-                           porous_ && params_.normalised_pressure_gradient};
+  const bool flux = porous_ && params_.mixture_flux_continuity;
+  const WaterRates<D> dest{L,
+                           L.vector(kXsphVelocity),
+                           w.gravity,
+                           porous_ && params_.normalised_pressure_gradient,
+                           flux ? L.scalar(kPorosity).data() : nullptr,
+                           flux ? L.scalar(kPorosityRate).data() : nullptr};
   const WaterPairContext<D> c{&L,
                               &params_,
                               porous_ ? L.scalar(kPorosity).data() : nullptr,
+                              flux ? L.vector(kWaterFlux).data() : nullptr,
                               renormalised() ? density_gradient_.data() : nullptr,
                               w.gravity,
                               kernel_h(w.kernel),
