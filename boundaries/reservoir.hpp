@@ -39,8 +39,7 @@ class Reservoir final : public FlowBoundary<D> {
         lo_(lo),
         hi_(hi),
         target_(std::move(target)),
-        dx_(dx),
-        tolerance_(tolerance) {
+        dx_(dx) {
     area_ = 1.0;
     columns_ = 1;
     for (int d = 0; d + 1 < D; ++d) {
@@ -49,7 +48,7 @@ class Reservoir final : public FlowBoundary<D> {
       columns_ *= static_cast<std::size_t>(per_axis_[d]);
     }
     particle_volume_ = std::pow(dx_, D);
-    band_ = std::max(0.5, tolerance_ * area_ / particle_volume_);
+    band_ = std::max(0.5, tolerance * area_ / particle_volume_);
   }
 
   std::string name() const override { return name_; }
@@ -180,7 +179,7 @@ class Reservoir final : public FlowBoundary<D> {
   std::size_t layer_;
   Vec<D> lo_, hi_;
   PiecewiseLinear target_;
-  double dx_, tolerance_, band_ = 0.5, area_ = 1.0, particle_volume_ = 0.0;
+  double dx_, band_ = 0.5, area_ = 1.0, particle_volume_ = 0.0;  // band_: in particles
   std::array<long, 3> per_axis_{1, 1, 1};
   std::size_t columns_ = 1;
   double let_in_ = 0.0, let_out_ = 0.0;

@@ -34,6 +34,13 @@ probes:
 )";
 }
 
+// The case's reservoir named tank_level.
+Reservoir<2>* tank_reservoir(Case<2>& cs) {
+  for (auto& c : cs.sim.components)
+    if (c->name() == "tank_level") return dynamic_cast<Reservoir<2>*>(c.get());
+  return nullptr;
+}
+
 double total(const Case<2>& cs, const std::string& name) {
   for (const auto& c : cs.counters)
     if (c.name == name) return c.value();
@@ -48,9 +55,7 @@ TEST(Reservoir, HoldsALevelAlongATable) {
       tank("{name: tank_level, model: reservoir, layer: water, zone: {min: [0, 0.02], max: [0.2, "
            "0.7]}, level: [[0, 0.3], [0.1, 0.3], [0.5, 0.4], [0.9, 0.34]]}"),
       "tank.yaml");
-  const Reservoir<2>* res = nullptr;
-  for (const auto& c : cs->sim.components)
-    if (c->name() == "tank_level") res = dynamic_cast<const Reservoir<2>*>(c.get());
+  const Reservoir<2>* res = tank_reservoir(*cs);
   ASSERT_NE(res, nullptr);
   const auto& probe = *cs->probes.at(0);
   const double dx = 0.02;
@@ -117,9 +122,7 @@ TEST(Reservoir, AddsAboveTheWaterBesideAnEmptiedColumn) {
   // The zone's first column spans x 0.011-0.031: move its particles (x = 0.03) just past it.
   for (std::size_t i = 0; i < L.owned(); ++i)
     if (std::fabs(L.x[i][0] - 0.03) < 1e-9) L.x[i][0] = 0.0312;
-  Reservoir<2>* res = nullptr;
-  for (auto& c : cs->sim.components)
-    if (c->name() == "tank_level") res = dynamic_cast<Reservoir<2>*>(c.get());
+  Reservoir<2>* res = tank_reservoir(*cs);
   ASSERT_NE(res, nullptr);
   ParticleChanges<2> ch;
   ch.reset(w.layers.size());
@@ -142,9 +145,7 @@ TEST(Reservoir, ToleranceLeavesTheLevelAloneWithinIt) {
              std::to_string(level) + tolerance + "}"),
         "tank.yaml");
     auto& w = cs->sim.world;
-    Reservoir<2>* res = nullptr;
-    for (auto& c : cs->sim.components)
-      if (c->name() == "tank_level") res = dynamic_cast<Reservoir<2>*>(c.get());
+    Reservoir<2>* res = tank_reservoir(*cs);
     EXPECT_NE(res, nullptr);
     ParticleChanges<2> ch;
     ch.reset(w.layers.size());

@@ -32,16 +32,19 @@ struct Lattice {
   }
 };
 
-Lattice build_lattice(const std::string& law) {
+Lattice build_lattice_from_text(const std::string& text) {
   Lattice t;
-  t.cs =
-      build_case<2>(Config::load_string(case_text(law), "lattice.yaml"), builtin_registries<2>());
+  t.cs = build_case<2>(Config::load_string(text, "lattice.yaml"), builtin_registries<2>());
   for (auto& c : t.cs->sim.components)
     if (auto* s = dynamic_cast<SeepageCoupling<2>*>(c.get())) t.seepage = s;
   t.water = t.cs->sim.world.layer_index("water");
   t.soil = t.cs->sim.world.layer_index("soil");
   t.cs->sim.initialize();  // the first rate evaluation
   return t;
+}
+
+Lattice build_lattice(const std::string& law) {
+  return build_lattice_from_text(case_text(law));
 }
 }  // namespace
 
@@ -211,13 +214,7 @@ TEST(SeepageCoupling, MixtureFluxContinuityFollowsThePorosity) {
   std::string text = case_text("{model: darcy, hydraulic_conductivity: 1.0e-3}");
   const std::string water = "model: water,";
   text.replace(text.find(water), water.size(), "model: water, pore_continuity: mixture_flux,");
-  Lattice t;
-  t.cs = build_case<2>(Config::load_string(text, "lattice.yaml"), builtin_registries<2>());
-  for (auto& c : t.cs->sim.components)
-    if (auto* s = dynamic_cast<SeepageCoupling<2>*>(c.get())) t.seepage = s;
-  t.water = t.cs->sim.world.layer_index("water");
-  t.soil = t.cs->sim.world.layer_index("soil");
-  t.cs->sim.initialize();
+  auto t = build_lattice_from_text(text);
   auto& w = t.cs->sim.world;
   auto& W = w.layers[t.water];
   auto& S = w.layers[t.soil];

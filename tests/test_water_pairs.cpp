@@ -76,7 +76,7 @@ TEST(WaterPairs, PoreFormUsesMixtureVolumesAndTheIntrinsicDensity) {
 // (a particle of the free water above a plug carries 2.5 times the mass of the pore water's).
 TEST(WaterPairs, PoreMassContinuityIsTheRateOfTheKernelSumOfMass) {
   TwoParticles t;
-  t.prm.pore_mass_continuity = true;
+  t.prm.pore_continuity = WaterParameters::PoreContinuity::mass;
   const PoreWaterPairs<2, true> pairs{t.context()};
   const auto acc = t.on(0, pairs);
   const double dt = 1e-7;
@@ -88,7 +88,7 @@ TEST(WaterPairs, PoreMassContinuityIsTheRateOfTheKernelSumOfMass) {
   EXPECT_NEAR(acc.drho, rate, 1e-6 * std::abs(rate));
   EXPECT_GT(std::abs(rate), 0.0);
   // The mixture-volume form differs here: the two particles' densities differ.
-  t.prm.pore_mass_continuity = false;
+  t.prm.pore_continuity = WaterParameters::PoreContinuity::volume;
   const PoreWaterPairs<2, true> volume_form{t.context()};
   EXPECT_GT(std::abs(t.on(0, volume_form).drho - rate), 1e-3 * std::abs(rate));
 }

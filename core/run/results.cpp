@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 namespace geosph {
 
@@ -43,17 +45,24 @@ std::string probe_name(const Config& c, const std::string& key,
   return p;
 }
 
-// A result's name and the two probes of its key `of`.
-std::array<std::string, 3> two_probes(const Config& c, const std::vector<std::string>& probes) {
-  c.string("model");
-  auto n = c.string("name");
+// The two probes of a result's key `of`.
+std::pair<std::string, std::string> probe_pair(const Config& c,
+                                               const std::vector<std::string>& probes) {
   const auto of = c.words("of");
   if (of.size() != 2) c.fail("of", "expected two probe names [a, b]");
   for (const auto& p : of)
     if (std::find(probes.begin(), probes.end(), p) == probes.end())
-      c.fail("of", "no probe named '" + p + "'");
+      c.fail("of", "no probe named '" + p + "'" + did_you_mean(p, probes));
+  return {of[0], of[1]};
+}
+
+// A result's name and the two probes of its key `of`.
+std::array<std::string, 3> two_probes(const Config& c, const std::vector<std::string>& probes) {
+  c.string("model");
+  auto n = c.string("name");
+  auto [a, b] = probe_pair(c, probes);
   c.done();
-  return {n, of[0], of[1]};
+  return {n, a, b};
 }
 
 // Final value of one probe minus the final value of another.
@@ -243,17 +252,10 @@ void register_results(ResultRegistry& r) {
         auto n = c.string("name");
         std::string a, b;
         if (c.has("of") == c.has("probe")) c.fail("probe", "give either probe or of: [a, b]");
-        if (c.has("probe")) {
+        if (c.has("probe"))
           a = probe_name(c, "probe", probes);
-        } else {
-          const auto of = c.words("of");
-          if (of.size() != 2) c.fail("of", "expected two probe names [a, b]");
-          for (const auto& p : of)
-            if (std::find(probes.begin(), probes.end(), p) == probes.end())
-              c.fail("of", "no probe named '" + p + "'" + did_you_mean(p, probes));
-          a = of[0];
-          b = of[1];
-        }
+        else
+          std::tie(a, b) = probe_pair(c, probes);
         const double from = c.number("from", 0.0, geosph::Range::non_negative());
         const double to = c.number("to", 1e300, geosph::Range::non_negative());
         if (!(to > from)) c.fail("to", "must be after from");

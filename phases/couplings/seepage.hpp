@@ -93,7 +93,8 @@ class SeepageCoupling final : public Component<D> {
     const bool flux = w.layers[water_].has_vector(kWaterFlux);
     std::vector<std::string> at_water_writes{water + "." + kPorosity, "seepage.water_drag"};
     if (flux)
-      for (const char* f : {"rho", "density_previous", "water_flux", "porosity_rate"})
+      for (const std::string& f :
+           {std::string("rho"), previous_name("rho"), kWaterFlux, kPorosityRate})
         at_water_writes.push_back(water + "." + f);
     Stage<D> at_water{"seepage: porosity and drag at the water",
                       water,
@@ -191,7 +192,8 @@ class SeepageCoupling final : public Component<D> {
                              Inertial ? S.scalar(kInertialCoefficient).data() : nullptr,
                              p_.grain_density,
                              p_.water_density * kStandardGravity,
-                             p_.water_porosity};
+                             p_.water_porosity,
+                             flux};
     SourcesOf<D, FromSoil> soil{{{soil_, &S}, from_soil}};
     SourcesOf<D, typename WaterSide::FromWall> walls;
     for (std::size_t k : walls_) walls.push_back({{k, &w.layers[k]}, {}});
@@ -450,13 +452,14 @@ class SeepageCoupling final : public Component<D> {
       const double* inertial;      // b of each soil particle; null unless Inertial
       double grain_density, gamma_w;
       bool water_porosity;
+      bool porosity_rate;  // the mixture-flux continuity's dn/dt
       void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
                     const Pair<D>& pr) const {
         const auto& o = *s.set;
         const double vw = o.m[j] / o.rho[j] * pr.w;
         ++acc.partners;
         acc.soil_cover += vw;
-        acc.porosity_rate += o.m[j] / grain_density * o.v[j].dot(pr.grad_w);
+        if (porosity_rate) acc.porosity_rate += o.m[j] / grain_density * o.v[j].dot(pr.grad_w);
         acc.solid += vw * o.rho[j] / grain_density;  // V_j (1 - n_j) W, 1 - n_j = rho_j / rho_s
         const double n = 1.0 - o.rho[j] / grain_density;
         const double weight = water_porosity ? vw : n * n * vw;

@@ -33,8 +33,10 @@ std::unique_ptr<WaterPhase<D>> make_water_phase(const Config& c, World<D>& w, st
       c.choice("pore_pressure_gradient", "plain", {"plain", "normalised"}) == "normalised";
   const std::string continuity =
       c.choice("pore_continuity", "volume", {"volume", "mass", "mixture_flux"});
-  p.pore_mass_continuity = continuity == "mass";
-  p.mixture_flux_continuity = continuity == "mixture_flux";
+  using Continuity = WaterParameters::PoreContinuity;
+  p.pore_continuity = continuity == "mass"           ? Continuity::mass
+                      : continuity == "mixture_flux" ? Continuity::mixture_flux
+                                                     : Continuity::volume;
   p.wall_no_slip = c.choice("wall_slip", "no_slip", {"no_slip", "free_slip"}) == "no_slip";
   p.hydrostatic_start =
       c.choice("initial_pressure", "hydrostatic", {"hydrostatic", "none"}) == "hydrostatic";

@@ -43,16 +43,15 @@ struct WaterParameters {
   // water at rest carries 1/1.0105 of the hydrostatic gradient, and a seepage gradient reads
   // about 0.01 too high against the flux it drives (opt-in: docs/VALIDATION.md, Darcy plug).
   bool normalised_pressure_gradient = false;
-  // Pore water: continuity as sum_j m_j v_ij . grad W (the time derivative of the kernel sum of
-  // the water's mass, itself a kernel sum like the porosity the coupling interpolates) instead
-  // of rho_i sum_j V_j v_ij . grad W.
-  bool pore_mass_continuity = false;
-  // Pore water: the intrinsic density from the divergence of the mixture's volume flux n v_w +
-  // (1 - n) v_s, drho_i = -(rho_i / n_i) (sum_j V_j (F_j - F_i) . grad W + dn/dt) with F = n v_w,
-  // while the coupling carries the partial density along each change of the porosity it
-  // interpolates: the flux is smooth through a soil body's face and the ripple of its lattice,
-  // where v_w is not.
-  bool mixture_flux_continuity = false;
+  // Pore water's continuity: volume, rho_i sum_j V_j v_ij . grad W; mass, sum_j m_j v_ij . grad W
+  // (the time derivative of the kernel sum of the water's mass, itself a kernel sum like the
+  // porosity the coupling interpolates); mixture_flux, the intrinsic density from the
+  // divergence of the mixture's volume flux n v_w + (1 - n) v_s, drho_i = -(rho_i / n_i)
+  // (sum_j V_j (F_j - F_i) . grad W + dn/dt) with F = n v_w, while the coupling carries the
+  // partial density along each change of the porosity it interpolates: the flux is smooth
+  // through a soil body's face and the ripple of its lattice, where v_w is not.
+  enum class PoreContinuity { volume, mass, mixture_flux };
+  PoreContinuity pore_continuity = PoreContinuity::volume;
 };
 
 template <int D>
@@ -91,7 +90,7 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
   // The water layer carries the XSPH velocity correction (the drift adds it).
   void declare_fields(ParticleSet<D>& L) const {
     L.add_vector(kXsphVelocity);
-    if (params_.mixture_flux_continuity) {
+    if (mixture_flux()) {
       L.add_vector(kWaterFlux);
       L.add_scalar(kPorosityRate);
     }
@@ -135,7 +134,7 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
                          [this](World<D>& world) { rates(world); }};
     std::vector<std::string> at_water{"x", "v", "m", "rho", "p"};
     if (porous_) at_water.push_back(kPorosity);
-    if (porous_ && params_.mixture_flux_continuity) at_water.push_back(kWaterFlux);
+    if (porous_ && mixture_flux()) at_water.push_back(kWaterFlux);
     if (renormalised()) at_water.push_back(kDensityGradient);
     rates_stage.from(me, at_water);
     for (std::size_t k : dummy_walls_)
@@ -183,6 +182,9 @@ class WaterPhase final : public Phase<D>, public FluidLayer {
   }
 
  private:
+  bool mixture_flux() const {
+    return params_.pore_continuity == WaterParameters::PoreContinuity::mixture_flux;
+  }
   bool renormalised() const {
     return params_.density_diffusion > 0.0 && params_.renormalised_diffusion;
   }
@@ -238,7 +240,7 @@ struct WaterRates {
   std::vector<Vec<D>>& xsph;  // the layer's XSPH velocity correction
   Vec<D> gravity;
   bool normalise;               // the pore pressure force by the kernel's first moment above 1
-  const double* porosity;       // pore water with mixture_flux_continuity; else null
+  const double* porosity;       // pore water with the mixture_flux continuity; else null
   const double* porosity_rate;  // dn/dt at a fixed point, with it
   WaterAcc<D> initialize(std::size_t) const { return {}; }
   void update(std::size_t i, const WaterAcc<D>& acc) const {
@@ -256,7 +258,7 @@ struct WaterPairContext {
   const ParticleSet<D>* self;
   const WaterParameters* prm;
   const double* porosity;          // pore water: the layer's porosity; else null
-  const Vec<D>* water_flux;        // pore water, mixture_flux_continuity: n v_w; else null
+  const Vec<D>* water_flux;        // pore water, mixture_flux continuity: n v_w; else null
   const Vec<D>* density_gradient;  // renormalised delta-SPH: the layer's; else null
   Vec<D> gravity;
   double h, c0, rho0;
@@ -329,7 +331,9 @@ struct PoreWaterPairs {
       const Vec<D> flux_j = Fluid ? c.water_flux[j] : o.v[j];  // a wall: n = 1
       acc.drho += rho_i / n_i * vol_j * (c.water_flux[i] - flux_j).dot(pr.grad_w);
     } else {
-      acc.drho += (prm.pore_mass_continuity ? o.m[j] : rho_i * vol_j) * vij.dot(pr.grad_w);
+      acc.drho +=
+          (prm.pore_continuity == WaterParameters::PoreContinuity::mass ? o.m[j] : rho_i * vol_j) *
+          vij.dot(pr.grad_w);
     }
     if constexpr (Fluid) {
       acc.shift -= prm.xsph * vol_j * pr.w * vij;
@@ -360,7 +364,7 @@ struct RepulsivePairs {
 template <int D>
 void WaterPhase<D>::rates(World<D>& w) {
   auto& L = w.layers[layer_];
-  const bool flux = porous_ && params_.mixture_flux_continuity;
+  const bool flux = porous_ && mixture_flux();
   const WaterRates<D> dest{L,
                            L.vector(kXsphVelocity),
                            w.gravity,

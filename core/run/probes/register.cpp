@@ -24,6 +24,15 @@ std::pair<Vec<D>, Vec<D>> optional_box(const Config& c) {
   return {c.vec<D>("min", Vec<D>::Constant(-inf)), c.vec<D>("max", Vec<D>::Constant(inf))};
 }
 
+// A required box min..max, above min on every axis (darcy_flux, head).
+template <int D>
+std::pair<Vec<D>, Vec<D>> required_box(const Config& c) {
+  const Vec<D> lo = c.vec<D>("min"), hi = c.vec<D>("max");
+  for (int d = 0; d < D; ++d)
+    if (!(hi[d] > lo[d])) c.fail("max", "must be above min on every axis");
+  return {lo, hi};
+}
+
 inline std::vector<ParamSpec> with_optional_box(std::vector<ParamSpec> params) {
   params.push_back(ParamSpec::vector("min", "m", "D", "only the particles inside the box min..max",
                                      "the whole layer"));
@@ -281,9 +290,7 @@ void register_probes(ProbeRegistry<D>& r) {
       "head",
       [](const Config& c, const World<D>& w) -> Ptr {
         const auto layer = probe_layer(c, w);
-        const Vec<D> lo = c.vec<D>("min"), hi = c.vec<D>("max");
-        for (int d = 0; d < D; ++d)
-          if (!(hi[d] > lo[d])) c.fail("max", "must be above min on every axis");
+        const auto [lo, hi] = required_box<D>(c);
         const double rho = c.number("density", 1000.0, Range::positive());
         const double g = w.gravity.norm();
         if (!(g > 0.0)) c.fail("model", "a head needs gravity (the case's gravity is zero)");
@@ -299,9 +306,7 @@ void register_probes(ProbeRegistry<D>& r) {
       "darcy_flux",
       [](const Config& c, const World<D>& w) -> Ptr {
         const auto layer = probe_layer(c, w);
-        const Vec<D> lo = c.vec<D>("min"), hi = c.vec<D>("max");
-        for (int d = 0; d < D; ++d)
-          if (!(hi[d] > lo[d])) c.fail("max", "must be above min on every axis");
+        const auto [lo, hi] = required_box<D>(c);
         std::size_t solid = DarcyFluxProbe<D>::kNoSolid;
         if (c.has("relative_to")) {
           const std::string s = c.string("relative_to");
