@@ -108,6 +108,7 @@ target_link_libraries(geosph_loader PUBLIC geosph_constitutive geosph_phases geo
 # Case running, shared by the CLI, the benchmark and the tests.
 add_library(geosph_case apps/case/run_case.cpp apps/case/run_built.cpp
   apps/case/strength_reduction.cpp apps/compare/compare.cpp apps/seepage_failure/flow_net.cpp
+  apps/seepage_failure/phreatic_line.cpp apps/seepage_failure/embankment.cpp
   apps/seepage_failure/seepage_failure.cpp)
 target_link_libraries(geosph_case PUBLIC geosph_loader geosph_io)
 

@@ -350,16 +350,17 @@ std::string Config::choice(const std::string& key, const std::string& fallback,
   fail(key, "'" + v + "' is not one of: " + list + did_you_mean(v, allowed));
 }
 
+// count 0: a list of any length but empty.
 std::vector<double> Config::numbers(const std::string& key, std::size_t count) const {
   mark_used(key);
   YAML::Node n = get(key);
-  if (!n.IsDefined() || n.IsNull())
-    fail(key, "is required (expected a list of " + std::to_string(count) + " numbers)");
-  if (!n.IsSequence() || n.size() != count)
-    fail(key, "expected a list of " + std::to_string(count) + " numbers, got " +
+  const std::string expected = count > 0 ? std::to_string(count) + " numbers" : "numbers";
+  if (!n.IsDefined() || n.IsNull()) fail(key, "is required (expected a list of " + expected + ")");
+  if (!n.IsSequence() || (count > 0 ? n.size() != count : n.size() == 0))
+    fail(key, "expected a list of " + expected + ", got " +
                   (n.IsSequence() ? "a list of " + std::to_string(n.size()) : scalar_text(n)));
   std::vector<double> out;
-  for (std::size_t k = 0; k < count; ++k) {
+  for (std::size_t k = 0; k < n.size(); ++k) {
     try {
       out.push_back(n[k].as<double>());
     } catch (const YAML::Exception&) {

@@ -32,7 +32,7 @@ void register_phases(PhaseRegistry<D>& r) {
        ParamSpec::choice("wall_slip", {"no_slip", "free_slip"}, "no_slip", "at dummy walls"),
        ParamSpec::choice("initial_pressure", {"hydrostatic", "none"}, "hydrostatic",
                          "hydrostatic: the density of the pressure below the block's top"),
-       ParamSpec::table("blocks", "list of {min, max, velocity, surface, pressure}")},
+       ParamSpec::table("blocks", "list of {min, max, velocity, surface, bottom, pressure, head}")},
       "weakly compressible water (seed paper): continuity, momentum, artificial viscosity, XSPH, "
       "delta-SPH; pore water where a seepage coupling joins it to a soil");
   r.add(
@@ -57,7 +57,7 @@ void register_phases(PhaseRegistry<D>& r) {
        {"initial_stress.k0", "-", 0, 0.0, 10.0, "K0", false, "nu / (1 - nu)"},
        {"initial_stress.water_table", "m", 0, -1e300, 1e300, "buoyant weight below it", false,
         "none"},
-       ParamSpec::table("blocks", "list of {min, max, velocity, surface}")},
+       ParamSpec::table("blocks", "list of {min, max, velocity, surface, bottom}")},
       "soil skeleton (Bui et al. 2008): stress SPH with a law of the soil-model registry, "
       "artificial viscosity and stress, K0 start");
 }

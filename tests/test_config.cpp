@@ -163,3 +163,17 @@ TEST(Geometry, PolylineWallBuildsWithSharedCornersOnce) {
   EXPECT_EQ(out.results.count("step_crossings"), 1u);
   EXPECT_EQ(out.results.at("step_crossings"), 0.0);
 }
+
+// Water standing on a 1:1 slope: a block's bottom profile keeps the lattice points strictly above
+// it (a point on the line is the slope's), 45 of the 10 x 10.
+TEST(Geometry, BlockBottomKeepsTheParticlesAboveIt) {
+  const std::string text =
+      "name: slope_water\nparticles: {dx: 0.05}\ntime: {end: 0.01}\n"
+      "phases:\n  - name: water\n    model: water\n    eos: {model: tait, sound_speed: 20}\n"
+      "    blocks:\n      - {min: [0, 0], max: [0.5, 0.5], bottom: [[0, 0], [0.5, 0.5]]}\n"
+      "walls:\n  - {name: tank, box: {min: [0, 0], max: [1, 1], open: [top]}}\n";
+  auto cs = build_case<2>(Config::load_string(text, "slope_water.yaml"), builtin_registries<2>());
+  const auto& L = cs->sim.world.layers[cs->sim.world.layer_index("water")];
+  EXPECT_EQ(L.size(), 45u);
+  for (std::size_t i = 0; i < L.size(); ++i) EXPECT_GT(L.x[i][1], L.x[i][0]);
+}

@@ -103,6 +103,31 @@ TEST(Probes, HeadIsTheVolumeWeightedPiezometricHead) {
   EXPECT_TRUE(std::isnan(none.sample(w)));
 }
 
+// Pore water (porosity 0.4, partial density n rho_w, volumes dx^2) flowing in x at a pore velocity
+// rising with height, v = 0.01 (1 + y), over a soil moving at 0.002 m/s: through a section 0.3 m
+// deep the discharge is n (v - v_s) integrated over the depth, 0.4 (0.01 (0.3 + 0.045) - 0.002 0.3)
+// = 1.14e-3 m^2/s, whatever the box's length along the flow.
+TEST(Probes, DischargeIsTheVolumeCrossingASectionPerUnitTime) {
+  World<2> w;
+  w.dx = 0.01;
+  const auto l = w.add_layer("water", true);
+  const auto s = w.add_layer("soil", true);
+  auto& L = w.layers[l];
+  L.add_scalar(kPorosity);
+  for (int j = 0; j < 30; ++j)
+    for (int i = 0; i < 40; ++i) {
+      const double y = 0.005 + 0.01 * j;
+      L.push_back(Vec<2>(0.005 + 0.01 * i, y), Vec<2>(0.01 * (1.0 + y), 0.0), 0.04, 400.0);
+      L.scalar(kPorosity).back() = 0.4;
+      w.layers[s].push_back(Vec<2>(0.005 + 0.01 * i, y), Vec<2>(0.002, 0.0), 0.159, 1590.0);
+    }
+  const double expected = 0.4 * (0.01 * (0.3 + 0.045) - 0.002 * 0.3);
+  for (const double length : {0.04, 0.2}) {
+    DarcyFluxProbe<2> q("q", l, Vec<2>(0.1, 0.0), Vec<2>(0.1 + length, 0.5), s, 0, true);
+    EXPECT_NEAR(q.sample(w), expected, 1e-9) << "box " << length << " m long";
+  }
+}
+
 // A geostatic block: sigma_yy = -10 (0.5 - y) kPa/m, sigma_xy = 3 Pa; the mean over the top
 // 0.2 m is the stress at its middle depth.
 TEST(Probes, StressMeanOfOneComponentOverABox) {

@@ -245,6 +245,20 @@ TEST(ErgunPermeameter, DISABLED_DarcysLawGivesALinearHeadLoss) {
   EXPECT_GT(i, 0.7);  // driven: most of the held 0.336 m is lost in the plug
 }
 
+// Seepage through an embankment (cases/embankment_seepage; Bui & Nguyen 2017, REFERENCES 4):
+// from the app's own flow-net line, the pore water's free surface stays within 2 dx of it
+// (the tolerance) over 2,000 s. Coarse: dx = 0.02, the case's time scale 1000 (k =
+// 0.11 m/s, 2 s of run; Darcy flow's times go as 1 / k); docs/VALIDATION.md has the runs from
+// dry to steady and the time scales side by side.
+TEST(EmbankmentSeepage, PhreaticLineStaysOnTheFlowNets) {
+  const auto r = run_seepage_case(
+      "embankment_seepage/embankment_seepage_steady_start.yaml",
+      {"particles.dx=0.02", "time.end=2", "seepage_failure.final_window=0.2"}, "embankment");
+  EXPECT_LT(r.results.at("seepage_failure.largest_line_error"), 2.0 * 0.02);
+  // Water left by the seepage face and was drained off the floor.
+  EXPECT_GT(r.results.at("drain_outflow_volume"), 0.0);
+}
+
 // Upward flow through a sand bed (cases/critical_gradient; REFERENCES 4): the bed lifts (its
 // surface 2 mm above where it stood) at i within 10 % of i_c = (Gs - 1)(1 - n) = 1.0725, i the
 // mean over the 0.2 s before of the head lost between 0.1 m below and above the bed over its

@@ -283,6 +283,29 @@ std::vector<bool> carved(const std::vector<PlacedParticle<D>>& fluid,
   return drop;
 }
 
+// A block's profile [[x, height], ...] under `key` (none where absent): x increasing, spanning
+// the block's x range.
+template <int D>
+std::vector<std::vector<double>> block_profile(const Config& b, const std::string& key,
+                                               const Vec<D>& lo, const Vec<D>& hi, double dx) {
+  if (!b.has(key)) return {};
+  auto profile = b.table(key, 2);
+  if (profile.size() < 2) b.fail(key, "needs at least two points [x, height]");
+  for (std::size_t k = 1; k < profile.size(); ++k)
+    if (!(profile[k][0] > profile[k - 1][0])) b.fail(key, "x must increase from point to point");
+  if (profile.front()[0] > lo[0] + 1e-9 * dx || profile.back()[0] < hi[0] - 1e-9 * dx)
+    b.fail(key, "must span the block's x range, from min to max");
+  return profile;
+}
+
+// A profile's height at x, linear between its points.
+double profile_height(const std::vector<std::vector<double>>& profile, double x) {
+  std::size_t k = 1;
+  while (k + 1 < profile.size() && profile[k][0] < x) ++k;
+  const double s = (x - profile[k - 1][0]) / (profile[k][0] - profile[k - 1][0]);
+  return profile[k - 1][1] + s * (profile[k][1] - profile[k - 1][1]);
+}
+
 // The keys of the case format before layers were a list, each with the form that replaced it.
 void reject_old_form(const Config& root) {
   for (const char* layer : {"water", "soil"})
@@ -469,17 +492,10 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
                              "' is not a fluid (a soil block's stress comes from initial_stress)");
         head = piecewise_linear(b, "head", "height");
       }
-      // An optional ground profile [[x, height], ...]: only particles below it are kept (a slope).
-      std::vector<std::vector<double>> surface;
-      if (b.has("surface")) {
-        surface = b.table("surface", 2);
-        if (surface.size() < 2) b.fail("surface", "needs at least two points [x, height]");
-        for (std::size_t k = 1; k < surface.size(); ++k)
-          if (!(surface[k][0] > surface[k - 1][0]))
-            b.fail("surface", "x must increase from point to point");
-        if (surface.front()[0] > lo[0] + 1e-9 * dx || surface.back()[0] < hi[0] - 1e-9 * dx)
-          b.fail("surface", "must span the block's x range, from min to max");
-      }
+      // Optional profiles [[x, height], ...]: a ground surface (only particles below it are kept:
+      // a slope) and a bottom (only particles above it: water standing on a slope).
+      const std::vector<std::vector<double>> surface = block_profile<D>(b, "surface", lo, hi, dx);
+      const std::vector<std::vector<double>> bottom = block_profile<D>(b, "bottom", lo, hi, dx);
       b.done();
       blocks.push_back({lo, hi, b, phases.size()});
       if (!world.placed) {
@@ -493,12 +509,11 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       for (const auto& x : lattice_box<D>(lo, hi, dx)) {
         double top = hi[D - 1];
         if (!surface.empty()) {
-          std::size_t k = 1;
-          while (k + 1 < surface.size() && surface[k][0] < x[0]) ++k;
-          const double s = (x[0] - surface[k - 1][0]) / (surface[k][0] - surface[k - 1][0]);
-          top = std::min(top, surface[k - 1][1] + s * (surface[k][1] - surface[k - 1][1]));
+          top = std::min(top, profile_height(surface, x[0]));
           if (x[D - 1] > top) continue;
         }
+        // Strictly above a bottom, so that a point on a shared slope line goes to the slope only.
+        if (!bottom.empty() && x[D - 1] <= profile_height(bottom, x[0]) + 1e-6 * dx) continue;
         if (head) top = head->at(x[D - 1]);
         e.placed.push_back({x, v, top, pressure});
       }

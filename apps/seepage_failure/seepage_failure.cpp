@@ -10,6 +10,7 @@
 #include "apps/case/case_builder.hpp"
 #include "apps/case/plugins.hpp"
 #include "apps/case/run_built.hpp"
+#include "apps/seepage_failure/embankment.hpp"
 #include "core/run/io/atomic_file.hpp"
 #include "core/run/probes/probes.hpp"
 
@@ -22,17 +23,30 @@ constexpr const char* kLevelDown = "heave_level_downstream";
 constexpr const char* kPrismStress = "heave_prism_base_stress";
 constexpr const char* kPrismSurface = "heave_prism_surface";
 
-// The entry of a list (phases, walls, boundaries) with this name.
-std::optional<Config> named(const Config& root, const std::string& list, const std::string& name) {
+// A reservoir boundary's zone: the middle and half the width of its horizontal extent.
+std::pair<double, double> reservoir_zone(const Config& sf, const Config& root,
+                                         const std::string& key) {
+  const std::string name = sf.string(key);
+  const auto b = case_entry(root, "boundaries", name);
+  if (!b || !b->has("model") || b->string("model") != "reservoir")
+    sf.fail(key, "no reservoir boundary named '" + name + "' (the section reads its level)");
+  const Config zone = b->child("zone");
+  const auto lo = zone.numbers("min", 2), hi = zone.numbers("max", 2);
+  return {0.5 * (lo[0] + hi[0]), 0.5 * (hi[0] - lo[0])};
+}
+
+}  // namespace
+
+std::optional<Config> case_entry(const Config& root, const std::string& list,
+                                 const std::string& name) {
   if (!root.has(list)) return std::nullopt;
   for (const auto& c : root.list(list))
     if (c.has("name") && c.string("name") == name) return c;
   return std::nullopt;
 }
 
-// The layer of a model the section names, or the case's only one.
-std::string layer_of(const Config& sf, const Config& root, const std::string& key,
-                     const std::string& model) {
+std::string section_layer(const Config& sf, const Config& root, const std::string& key,
+                          const std::string& model) {
   std::vector<std::string> names;
   for (const auto& p : root.list("phases"))
     if (p.has("model") && p.string("model") == model)
@@ -49,32 +63,18 @@ std::string layer_of(const Config& sf, const Config& root, const std::string& ke
   return names.front();
 }
 
-// A reservoir boundary's zone: the middle and half the width of its horizontal extent.
-std::pair<double, double> reservoir_zone(const Config& sf, const Config& root,
-                                         const std::string& key) {
-  const std::string name = sf.string(key);
-  const auto b = named(root, "boundaries", name);
-  if (!b || !b->has("model") || b->string("model") != "reservoir")
-    sf.fail(key, "no reservoir boundary named '" + name + "' (the section reads its level)");
-  const Config zone = b->child("zone");
-  const auto lo = zone.numbers("min", 2), hi = zone.numbers("max", 2);
-  return {0.5 * (lo[0] + hi[0]), 0.5 * (hi[0] - lo[0])};
-}
-
-}  // namespace
-
 SeepageFailureSpec read_seepage_failure(const Config& root) {
   SeepageFailureSpec s;
   const Config sf = root.child("seepage_failure");
   if (case_dimension(root) != 2)
     sf.fail_here("the seepage-failure app analyses a 2D section (dimension: 2)");
-  s.soil = layer_of(sf, root, "soil", "soil");
-  s.water = layer_of(sf, root, "water", "water");
+  s.soil = section_layer(sf, root, "soil", "soil");
+  s.water = section_layer(sf, root, "water", "water");
   const double dx = root.child("particles").number("dx", Range::positive());
 
   // The pile: a vertical segment wall, as thick as its rows (each row stands for dx of wall).
   const std::string pile = sf.string("pile");
-  const auto wall = named(root, "walls", pile);
+  const auto wall = case_entry(root, "walls", pile);
   if (!wall || !wall->has("segment"))
     sf.fail("pile", "no wall named '" + pile + "' with a segment: the pile is a segment wall");
   const Config seg = wall->child("segment");
@@ -112,8 +112,8 @@ SeepageFailureSpec read_seepage_failure(const Config& root) {
   sf.done();
 
   // gamma' / gamma_w = (Gs - 1)(1 - n) from the soil's grains and porosity and the water.
-  const auto soil = named(root, "phases", s.soil);
-  const auto water = named(root, "phases", s.water);
+  const auto soil = case_entry(root, "phases", s.soil);
+  const auto water = case_entry(root, "phases", s.water);
   const double grains = soil->number("grain_density", Range::positive());
   const double porosity = soil->number("porosity", Range::open(0.0, 1.0));
   const double rho_w = water->number("density", 1000.0, Range::positive());
@@ -320,11 +320,13 @@ CaseOutcome run_2d(const CaseRequest& rq, const Config& root, const SeepageFailu
 }  // namespace
 
 void check_seepage_failure(const Config& root) {
+  if (root.child("seepage_failure").has("embankment")) return check_embankment(root);
   const SeepageFailureSpec s = read_seepage_failure(root);
   flow_net_or_fail(root, s.section, s.flow_net_spacing);  // the thin sheet's grid is a subset
 }
 
 CaseOutcome run_seepage_failure(const CaseRequest& rq, const Config& root) {
+  if (root.child("seepage_failure").has("embankment")) return run_embankment(rq, root);
   return run_2d(rq, root, read_seepage_failure(root));
 }
 

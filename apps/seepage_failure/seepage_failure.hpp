@@ -6,6 +6,7 @@
 // (apps/seepage_failure/flow_net.hpp).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,13 @@ struct SeepageFailureSpec {
   double stress_fraction = 0.1;   // the prism's stress has vanished below this share
   double rise = 0.0;              // m: the prism's surface has risen for good by this
 };
+
+// The entry of one of the case's lists (phases, walls, boundaries) with this name.
+std::optional<Config> case_entry(const Config& root, const std::string& list,
+                                 const std::string& name);
+// The layer of a model that the section names under key, or the case's only one.
+std::string section_layer(const Config& section, const Config& root, const std::string& key,
+                          const std::string& model);
 
 SeepageFailureSpec read_seepage_failure(const Config& root);
 

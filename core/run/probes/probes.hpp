@@ -353,9 +353,17 @@ template <int D>
 class DarcyFluxProbe final : public Probe<D> {
  public:
   static constexpr std::size_t kNoSolid = static_cast<std::size_t>(-1);
+  // The flux along `axis` (the vertical by default); a discharge is the sum over the box per unit
+  // of its length along the axis: the volume crossing a section per unit time (m^2/s in 2D).
   DarcyFluxProbe(std::string name, std::size_t layer, Vec<D> lo, Vec<D> hi,
-                 std::size_t solid = kNoSolid)
-      : Probe<D>(std::move(name)), layer_(layer), solid_(solid), lo_(lo), hi_(hi) {}
+                 std::size_t solid = kNoSolid, int axis = D - 1, bool discharge = false)
+      : Probe<D>(std::move(name)),
+        layer_(layer),
+        solid_(solid),
+        axis_(axis),
+        discharge_(discharge),
+        lo_(lo),
+        hi_(hi) {}
   double sample(const World<D>& w) const override {
     const auto& L = w.layers[layer_];
     const double* n = L.has_scalar(kPorosity) ? L.scalar(kPorosity).data() : nullptr;
@@ -364,9 +372,10 @@ class DarcyFluxProbe final : public Probe<D> {
     for (std::size_t i = 0; i < L.owned(); ++i) {
       if (!inside_box<D>(L.x[i], lo_, hi_)) continue;
       const double vol = L.m[i] / L.rho[i];
-      q += vol * (n ? n[i] : 1.0) * (L.v[i][D - 1] - v_solid);
+      q += vol * (n ? n[i] : 1.0) * (L.v[i][axis_] - v_solid);
       volume += vol;
     }
+    if (discharge_) return q / (hi_[axis_] - lo_[axis_]);
     return volume > 0.0 ? q / volume : 0.0;
   }
 
@@ -376,13 +385,15 @@ class DarcyFluxProbe final : public Probe<D> {
     for (std::size_t i = 0; i < S.owned(); ++i) {
       if (!inside_box<D>(S.x[i], lo_, hi_)) continue;
       const double vol = S.m[i] / S.rho[i];
-      v += vol * S.v[i][D - 1];
+      v += vol * S.v[i][axis_];
       volume += vol;
     }
     return volume > 0.0 ? v / volume : 0.0;
   }
 
   std::size_t layer_, solid_;
+  int axis_;
+  bool discharge_;
   Vec<D> lo_, hi_;
 };
 

@@ -302,25 +302,44 @@ void register_probes(ProbeRegistry<D>& r) {
        {"density", "kg/m^3", 1000.0, 0.0, 1e300, "rho_w of p / (rho_w g)"}},
       "piezometric head p / (rho_w g) + z of a fluid layer, volume-weighted over a box (a "
       "piezometer averaged across it), m; NaN while the box holds none of the layer");
+  // The soil layer whose mean velocity in a flux probe's box is taken off (none: v_s = 0).
+  auto solid_of = [](const Config& c, const World<D>& w) {
+    if (!c.has("relative_to")) return DarcyFluxProbe<D>::kNoSolid;
+    const std::string s = c.string("relative_to");
+    if (!w.has_layer(s)) c.fail("relative_to", "no layer named '" + s + "'");
+    return w.layer_index(s);
+  };
+  const ParamSpec relative_to = ParamSpec::word(
+      "relative_to", "the soil layer whose mean velocity in the box is taken off", "none: v_s = 0");
   r.add(
       "darcy_flux",
-      [](const Config& c, const World<D>& w) -> Ptr {
+      [solid_of](const Config& c, const World<D>& w) -> Ptr {
         const auto layer = probe_layer(c, w);
         const auto [lo, hi] = required_box<D>(c);
-        std::size_t solid = DarcyFluxProbe<D>::kNoSolid;
-        if (c.has("relative_to")) {
-          const std::string s = c.string("relative_to");
-          if (!w.has_layer(s)) c.fail("relative_to", "no layer named '" + s + "'");
-          solid = w.layer_index(s);
-        }
-        return std::make_unique<DarcyFluxProbe<D>>(c.string("name"), layer, lo, hi, solid);
+        return std::make_unique<DarcyFluxProbe<D>>(c.string("name"), layer, lo, hi, solid_of(c, w));
       },
       {ParamSpec::vector("min", "m", "D", "box corner"),
-       ParamSpec::vector("max", "m", "D", "the box's other corner"),
-       ParamSpec::word("relative_to", "the soil layer whose mean velocity in the box is taken off",
-                       "none: v_s = 0")},
+       ParamSpec::vector("max", "m", "D", "the box's other corner"), relative_to},
       "Darcy flux q = sum V n (v - v_s) / sum V of a fluid layer over a box, vertical (upward "
       "positive), m/s");
+  const std::vector<std::string> axes =
+      D == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"};
+  r.add(
+      "discharge",
+      [solid_of, axes](const Config& c, const World<D>& w) -> Ptr {
+        const auto layer = probe_layer(c, w);
+        const auto [lo, hi] = required_box<D>(c);
+        const int axis = c.choice("axis", "x", axes)[0] - 'x';
+        return std::make_unique<DarcyFluxProbe<D>>(c.string("name"), layer, lo, hi, solid_of(c, w),
+                                                   axis, true);
+      },
+      {ParamSpec::vector("min", "m", "D",
+                         "box corner (the section: the box spans the flow's "
+                         "depth, a few spacings along the axis)"),
+       ParamSpec::vector("max", "m", "D", "the box's other corner"),
+       ParamSpec::choice("axis", axes, "x", "the direction of the flow counted"), relative_to},
+      "volume of a fluid layer crossing a section per unit time, sum V n (v - v_s) over a box "
+      "divided by its length along the axis: m^2/s per metre in 2D, m^3/s in 3D");
   r.add(
       "geostatic_error",
       [](const Config& c, const World<D>& w) -> Ptr {
