@@ -94,3 +94,24 @@ TEST(Embankment, AShortRunWritesTheAppsResults) {
   // No water has reached the stations yet: no line, no steady state.
   EXPECT_TRUE(std::isnan(out.results.at("seepage_failure.largest_line_error")));
 }
+
+// A time step far beyond the stable one (CFL 0.95) blows up: the app still writes its summary
+// from the probes it has, says why the run stopped, and the error goes on.
+TEST(Embankment, ARunThatStopsStillReports) {
+  const std::string dir = (std::filesystem::path(testing::TempDir()) /
+                           ("geosph_embankment_stop_" + std::to_string(getpid())))
+                              .string();
+  CaseRequest rq;
+  rq.file = kEmbankment;
+  rq.overrides = {"time.cfl=0.95", "time.end=0.2", "output.probe_interval=0.001",
+                  "seepage_failure.final_window=0.01", "seepage_failure.flow_net_spacing=0.01"};
+  rq.out_dir = dir;
+  rq.quiet = true;
+  rq.overwrite = true;
+  EXPECT_THROW(run_case(rq), SimulationError);
+  const std::string summary =
+      testing_support::read_text(std::filesystem::path(dir) / "summary.json");
+  EXPECT_NE(summary.find("\"stopped\""), std::string::npos);
+  EXPECT_NE(summary.find("\"flow_net_line\""), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(dir) / "phreatic_line.csv"));
+}

@@ -229,16 +229,31 @@ CaseOutcome run_embankment(const CaseRequest& rq, const Config& root) {
   add_probes(*cs, s);
   const std::filesystem::path dir = rq.out_dir.empty() ? std::filesystem::path("out") / cs->name
                                                        : std::filesystem::path(rq.out_dir);
-  CaseOutcome out = run_built_case<2>(*cs, rq);
-  const SteadyLine run = run_line(out.report.series, s);
-  const double discharge =
-      steady_line(out.report.series.t, {out.report.series.of(kDischarge)}, s.final_window, 0.0)
-          .line.front();
-  out.summary.set("mode", "seepage_failure");
-  out.summary.set("seepage_failure", analyse(run, discharge, s, net, out.results, rq.quiet));
-  write_text_atomically((dir / "flow_net.csv").string(), net.csv());
-  write_text_atomically((dir / "phreatic_line.csv").string(), line_csv(s, run.line, net));
-  write_text_atomically((dir / "summary.json").string(), out.summary.str() + "\n");
+  // The app's results from the probe series, beside the run's outputs.
+  auto report = [&](const ProbeSeries& series, JsonObject& summary,
+                    std::map<std::string, double>& results) {
+    const SteadyLine run = run_line(series, s);
+    const double discharge =
+        steady_line(series.t, {series.of(kDischarge)}, s.final_window, 0.0).line.front();
+    summary.set("mode", "seepage_failure");
+    summary.set("seepage_failure", analyse(run, discharge, s, net, results, rq.quiet));
+    write_text_atomically((dir / "flow_net.csv").string(), net.csv());
+    write_text_atomically((dir / "phreatic_line.csv").string(), line_csv(s, run.line, net));
+    write_text_atomically((dir / "summary.json").string(), summary.str() + "\n");
+  };
+  CaseOutcome out;
+  try {
+    out = run_built_case<2>(*cs, rq);
+  } catch (const SimulationError& e) {
+    // What the probes saw up to the stop is still the line of that time; the error goes on.
+    std::map<std::string, double> results;
+    JsonObject summary;
+    summary.set("case", cs->name);
+    summary.set("stopped", std::string(e.what()));
+    report(read_probe_series((dir / "probes.csv").string()), summary, results);
+    throw;
+  }
+  report(out.report.series, out.summary, out.results);
   return out;
 }
 

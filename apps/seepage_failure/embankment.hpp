@@ -46,7 +46,8 @@ void check_embankment(const Config& root);
 
 // Runs the case and writes, beside the run's outputs, flow_net.csv (the head of the classical
 // solve), phreatic_line.csv (the two lines at the stations) and summary.json's
-// `seepage_failure` results.
+// `seepage_failure` results; where the run stops, those from the probes up to the stop, and the
+// error goes on.
 CaseOutcome run_embankment(const CaseRequest& request, const Config& root);
 
 }  // namespace geosph

@@ -9,8 +9,9 @@
 # times go as 1 / k: the case runs at k = lambda 1.1e-4 m/s with lambda = 100 and its times are
 # physical times / lambda (docs/VALIDATION.md, "Embankment seepage", shows runs at other lambda
 # agreeing over the time each covers). The line needs some 7,000 s to settle (the filling's slow
-# mode): 120 s of run at dx = 0.02, about 45 minutes on one core; the paper's dx = 0.01 costs
-# eight times as much (VALIDATION runs it at lambda = 1000).
+# mode): 100 s of run at dx = 0.02, about 40 minutes on one core; the paper's dx = 0.01 costs
+# eight times as much (VALIDATION runs it at lambda = 1000). Known defect: near 11,700 s a water
+# particle that had crept into the upstream wall at the reservoir's surface stopped a longer run.
 name: embankment_seepage
 dimension: 2
 description: seepage through a dry embankment from a held reservoir to a seepage face
@@ -21,7 +22,7 @@ kernel:
   h_over_dx: 1.3
 gravity: [0, -9.81]
 time:
-  end: 120.0
+  end: 100.0
   cfl: 0.2
 domain:
   min: [-0.45, -0.1]
