@@ -34,6 +34,19 @@ inline std::unique_ptr<Case<2>> build_from_text(const std::string& text, const s
   return cs;
 }
 
+// The message of the ConfigError that `read` throws on the case file loaded with the
+// overrides, or "no error".
+template <class Read>
+std::string config_error(const std::string& file, const std::vector<std::string>& overrides,
+                         Read read) {
+  try {
+    read(Config::load_file(file, overrides));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 inline double mean(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x;

@@ -57,13 +57,10 @@ TEST(Embankment, TheShippedSectionIsReadFromItsSoilBlockAndReservoir) {
   EXPECT_DOUBLE_EQ(s.time_scale, 100.0);
   EXPECT_DOUBLE_EQ(s.flow_net_spacing, 0.005);  // dx / 4
   auto message = [](const std::vector<std::string>& overrides) {
-    try {
-      check_embankment(Config::load_file(kEmbankment, overrides));
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return testing_support::config_error(kEmbankment, overrides,
+                                         [](const Config& c) { check_embankment(c); });
   };
+
   EXPECT_NE(message({"seepage_failure.upstream=drain"}).find("no reservoir"), std::string::npos);
   EXPECT_NE(message({"boundaries.0.level=[[0, 0.1], [10, 0.3]]"}).find("one held level"),
             std::string::npos);

@@ -74,13 +74,10 @@ TEST(SeepageFailure, TheShippedFlumeIsReadFromItsWallsAndReservoirs) {
 
 TEST(SeepageFailure, KeysThatDoNotMakeAFlumeAreRefused) {
   auto message = [](const std::vector<std::string>& overrides) {
-    try {
-      read_seepage_failure(Config::load_file(kFlume, overrides));
-    } catch (const ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return testing_support::config_error(kFlume, overrides,
+                                         [](const Config& c) { read_seepage_failure(c); });
   };
+
   EXPECT_NE(message({"seepage_failure.pile=base"}).find("segment"), std::string::npos);
   EXPECT_NE(message({"seepage_failure.pile=sheet"}).find("seepage_failure.pile"),
             std::string::npos);
