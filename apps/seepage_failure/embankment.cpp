@@ -124,9 +124,13 @@ SteadyLine steady_line(const std::vector<double>& t, const std::vector<std::vect
 
 namespace {
 
-PhreaticLine solve_or_fail(const Config& root, const EmbankmentSpec& s) {
+// The flow net of the section (or only its checks); a section the grid cannot take is an error
+// at the case's section.
+PhreaticLine solve_or_fail(const Config& root, const EmbankmentSpec& s, bool solve = true) {
   try {
-    return solve_phreatic_line(s.section, s.flow_net_spacing);
+    if (solve) return solve_phreatic_line(s.section, s.flow_net_spacing);
+    check_phreatic_section(s.section, s.flow_net_spacing);
+    return {};
   } catch (const std::invalid_argument& e) {
     root.child("seepage_failure").fail("embankment", e.what());
   }
@@ -217,8 +221,9 @@ std::string line_csv(const EmbankmentSpec& s, const std::vector<double>& run,
 
 }  // namespace
 
+// The section's checks; the solve waits for the run.
 void check_embankment(const Config& root) {
-  solve_or_fail(root, read_embankment(root));
+  solve_or_fail(root, read_embankment(root), false);
 }
 
 CaseOutcome run_embankment(const CaseRequest& rq, const Config& root) {

@@ -117,7 +117,7 @@ void solve(const Grid& g, const Held& held, std::vector<double>& h) {
 
 }  // namespace
 
-PhreaticLine solve_phreatic_line(const EmbankmentSection& s, double spacing) {
+void check_phreatic_section(const EmbankmentSection& s, double spacing) {
   if (!(spacing > 0.0)) throw std::invalid_argument("phreatic line: the spacing must be positive");
   if (s.surface.size() < 2)
     throw std::invalid_argument("phreatic line: the profile needs at least two points");
@@ -132,16 +132,23 @@ PhreaticLine solve_phreatic_line(const EmbankmentSection& s, double spacing) {
       << spacing << " m cells";
     throw std::invalid_argument(m.str());
   }
+  double top = s.base;
+  for (const auto& p : s.surface) top = std::max(top, p[1]);
+  if (!(top > s.base))
+    throw std::invalid_argument("phreatic line: the ground is not above the base");
+  if (!(s.upstream_level > s.base))
+    throw std::invalid_argument("phreatic line: the reservoir's level is not above the base");
+}
+
+PhreaticLine solve_phreatic_line(const EmbankmentSection& s, double spacing) {
+  check_phreatic_section(s, spacing);
+  const double cells = std::round((s.surface.back()[0] - s.surface.front()[0]) / spacing);
   double top = s.base, crest_from = 0.0, crest_to = 0.0;
   for (const auto& p : s.surface) top = std::max(top, p[1]);
   for (const auto& p : s.surface)
     if (p[1] >= top - 1e-12) crest_to = p[0];
   for (auto it = s.surface.rbegin(); it != s.surface.rend(); ++it)
     if ((*it)[1] >= top - 1e-12) crest_from = (*it)[0];
-  if (!(top > s.base))
-    throw std::invalid_argument("phreatic line: the ground is not above the base");
-  if (!(s.upstream_level > s.base))
-    throw std::invalid_argument("phreatic line: the reservoir's level is not above the base");
   const double crest = 0.5 * (crest_from + crest_to);  // up- and downstream sides part here
 
   Grid g;

@@ -52,5 +52,7 @@ struct PhreaticLine {
 // Throws std::invalid_argument where the section is not made of whole cells of the spacing
 // (its width and the highest point's height above the base) or its profile is not increasing.
 PhreaticLine solve_phreatic_line(const EmbankmentSection& section, double spacing);
+// The same checks without the solve (a case's check).
+void check_phreatic_section(const EmbankmentSection& section, double spacing);
 
 }  // namespace geosph
