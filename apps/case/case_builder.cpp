@@ -286,24 +286,18 @@ std::vector<bool> carved(const std::vector<PlacedParticle<D>>& fluid,
 // A block's profile [[x, height], ...] under `key` (none where absent): x increasing, spanning
 // the block's x range.
 template <int D>
-std::vector<std::vector<double>> block_profile(const Config& b, const std::string& key,
-                                               const Vec<D>& lo, const Vec<D>& hi, double dx) {
-  if (!b.has(key)) return {};
-  auto profile = b.table(key, 2);
-  if (profile.size() < 2) b.fail(key, "needs at least two points [x, height]");
-  for (std::size_t k = 1; k < profile.size(); ++k)
-    if (!(profile[k][0] > profile[k - 1][0])) b.fail(key, "x must increase from point to point");
-  if (profile.front()[0] > lo[0] + 1e-9 * dx || profile.back()[0] < hi[0] - 1e-9 * dx)
+std::optional<PiecewiseLinear> block_profile(const Config& b, const std::string& key,
+                                             const Vec<D>& lo, const Vec<D>& hi, double dx) {
+  if (!b.has(key)) return std::nullopt;
+  const auto rows = b.table(key, 2);
+  if (rows.size() < 2) b.fail(key, "needs at least two points [x, height]");
+  std::vector<std::array<double, 2>> points;
+  for (const auto& row : rows) points.push_back({row[0], row[1]});
+  for (std::size_t k = 1; k < points.size(); ++k)
+    if (!(points[k][0] > points[k - 1][0])) b.fail(key, "x must increase from point to point");
+  if (points.front()[0] > lo[0] + 1e-9 * dx || points.back()[0] < hi[0] - 1e-9 * dx)
     b.fail(key, "must span the block's x range, from min to max");
-  return profile;
-}
-
-// A profile's height at x, linear between its points.
-double profile_height(const std::vector<std::vector<double>>& profile, double x) {
-  std::size_t k = 1;
-  while (k + 1 < profile.size() && profile[k][0] < x) ++k;
-  const double s = (x - profile[k - 1][0]) / (profile[k][0] - profile[k - 1][0]);
-  return profile[k - 1][1] + s * (profile[k][1] - profile[k - 1][1]);
+  return PiecewiseLinear(std::move(points));
 }
 
 // The keys of the case format before layers were a list, each with the form that replaced it.
@@ -494,8 +488,8 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       }
       // Optional profiles [[x, height], ...]: a ground surface (only particles below it are kept:
       // a slope) and a bottom (only particles above it: water standing on a slope).
-      const std::vector<std::vector<double>> surface = block_profile<D>(b, "surface", lo, hi, dx);
-      const std::vector<std::vector<double>> bottom = block_profile<D>(b, "bottom", lo, hi, dx);
+      const std::optional<PiecewiseLinear> surface = block_profile<D>(b, "surface", lo, hi, dx);
+      const std::optional<PiecewiseLinear> bottom = block_profile<D>(b, "bottom", lo, hi, dx);
       b.done();
       blocks.push_back({lo, hi, b, phases.size()});
       if (!world.placed) {
@@ -508,12 +502,12 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
       }
       for (const auto& x : lattice_box<D>(lo, hi, dx)) {
         double top = hi[D - 1];
-        if (!surface.empty()) {
-          top = std::min(top, profile_height(surface, x[0]));
+        if (surface) {
+          top = std::min(top, surface->at(x[0]));
           if (x[D - 1] > top) continue;
         }
         // Strictly above a bottom, so that a point on a shared slope line goes to the slope only.
-        if (!bottom.empty() && x[D - 1] <= profile_height(bottom, x[0]) + 1e-6 * dx) continue;
+        if (bottom && x[D - 1] <= bottom->at(x[0]) + 1e-6 * dx) continue;
         if (head) top = head->at(x[D - 1]);
         e.placed.push_back({x, v, top, pressure});
       }

@@ -25,16 +25,6 @@ std::string station_probe(std::size_t k) {
 }
 constexpr const char* kDischarge = "embankment_discharge";
 
-// The middle of the crest (of the profile's highest points).
-double crest_middle(const EmbankmentSection& e) {
-  double top = e.surface.front()[1];
-  for (const auto& p : e.surface) top = std::max(top, p[1]);
-  double from = 1e300, to = -1e300;
-  for (const auto& p : e.surface)
-    if (p[1] >= top - 1e-12) from = std::min(from, p[0]), to = std::max(to, p[0]);
-  return 0.5 * (from + to);
-}
-
 }  // namespace
 
 EmbankmentSpec read_embankment(const Config& root) {
@@ -93,6 +83,14 @@ EmbankmentSpec read_embankment(const Config& root) {
   return s;
 }
 
+double final_mean(const std::vector<double>& t, const std::vector<double>& v, double window) {
+  double sum = 0.0;
+  int count = 0;
+  for (std::size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t.back() - window) sum += v[k], ++count;
+  return count > 0 ? sum / count : std::numeric_limits<double>::quiet_NaN();
+}
+
 SteadyLine steady_line(const std::vector<double>& t, const std::vector<std::vector<double>>& at,
                        double final_window, double band) {
   SteadyLine out;
@@ -102,14 +100,9 @@ SteadyLine steady_line(const std::vector<double>& t, const std::vector<std::vect
     out.line.assign(at.size(), nan);
     return out;
   }
-  const double from = t.back() - final_window;
   std::size_t first_steady = 0;  // every station stayed in its band from this sample on
   for (const auto& v : at) {
-    double sum = 0.0;
-    int count = 0;
-    for (std::size_t k = 0; k < t.size(); ++k)
-      if (t[k] >= from) sum += v[k], ++count;
-    const double end = count > 0 ? sum / count : nan;
+    const double end = final_mean(t, v, final_window);
     out.line.push_back(end);
     std::size_t after = t.size();
     for (std::size_t k = t.size(); k-- > 0;) {
@@ -147,9 +140,7 @@ void add_probes(Case<2>& cs, const EmbankmentSpec& s) {
     cs.probes.push_back(std::make_unique<SurfaceHeightProbe<2>>(
         station_probe(k), water, Vec<1>(s.stations[k]), s.band, s.dx));
   // The discharge through the section under the crest's middle, two spacings either side.
-  const double x = crest_middle(s.section);
-  double top = s.section.base;
-  for (const auto& p : s.section.surface) top = std::max(top, p[1]);
+  const double x = s.section.crest(), top = s.section.top();
   cs.probes.push_back(
       std::make_unique<DarcyFluxProbe<2>>(kDischarge, water, Vec<2>(x - 2.0 * s.dx, s.section.base),
                                           Vec<2>(x + 2.0 * s.dx, top + s.dx), soil, 0, true));
@@ -238,8 +229,7 @@ CaseOutcome run_embankment(const CaseRequest& rq, const Config& root) {
   auto report = [&](const ProbeSeries& series, JsonObject& summary,
                     std::map<std::string, double>& results) {
     const SteadyLine run = run_line(series, s);
-    const double discharge =
-        steady_line(series.t, {series.of(kDischarge)}, s.final_window, 0.0).line.front();
+    const double discharge = final_mean(series.t, series.of(kDischarge), s.final_window);
     summary.set("mode", "seepage_failure");
     summary.set("seepage_failure", analyse(run, discharge, s, net, results, rq.quiet));
     write_text_atomically((dir / "flow_net.csv").string(), net.csv());

@@ -32,6 +32,9 @@ struct EmbankmentSpec {
 // The section of a case that has `seepage_failure.embankment`.
 EmbankmentSpec read_embankment(const Config& root);
 
+// The mean of a probe series over its last `window` seconds (NaN without samples).
+double final_mean(const std::vector<double>& t, const std::vector<double>& v, double window);
+
 // From the probe series of the stations (one per station, in order): the line at the end (each
 // station's mean over the final window) and the first time from which every station stayed
 // within the band of it (NaN where a station never did, or read no water at the end).

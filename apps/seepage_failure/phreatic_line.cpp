@@ -6,13 +6,22 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/piecewise_linear.hpp"
+
 namespace geosph {
 
-double EmbankmentSection::ground_at(double x) const {
-  std::size_t k = 1;
-  while (k + 1 < surface.size() && surface[k][0] < x) ++k;
-  const double s = (x - surface[k - 1][0]) / (surface[k][0] - surface[k - 1][0]);
-  return surface[k - 1][1] + s * (surface[k][1] - surface[k - 1][1]);
+double EmbankmentSection::top() const {
+  double t = base;
+  for (const auto& p : surface) t = std::max(t, p[1]);
+  return t;
+}
+
+double EmbankmentSection::crest() const {
+  const double t = top();
+  double from = 1e300, to = -1e300;
+  for (const auto& p : surface)
+    if (p[1] >= t - 1e-12) from = std::min(from, p[0]), to = std::max(to, p[0]);
+  return 0.5 * (from + to);
 }
 
 namespace {
@@ -42,31 +51,33 @@ struct Grid {
   double between(std::size_t a, std::size_t b) const {
     return 0.5 * (conductance[a] + conductance[b]);
   }
-};
-
-// What each open face holds this iteration: a head, or nothing (NaN).
-struct Held {
-  std::vector<double> head;  // per open face
+  // f(neighbour) for each soil cell beside soil cell (i, j).
+  template <class F>
+  void each_neighbour(std::size_t i, std::size_t j, F f) const {
+    const long li = static_cast<long>(i), lj = static_cast<long>(j);
+    const std::size_t c = at(i, j);
+    if (is_soil(li - 1, lj)) f(c - 1);
+    if (is_soil(li + 1, lj)) f(c + 1);
+    if (is_soil(li, lj - 1)) f(c - nx);
+    if (is_soil(li, lj + 1)) f(c + nx);
+  }
 };
 
 // y = A h over the soil cells: the conductances between neighbours, two to a held face (half a
-// cell, saturated).
-void apply(const Grid& g, const Held& held, const std::vector<double>& h, std::vector<double>& y) {
+// cell, saturated). `held`: per open face, the head it holds this iteration, or NaN.
+void apply(const Grid& g, const std::vector<double>& held, const std::vector<double>& h,
+           std::vector<double>& y) {
   std::fill(y.begin(), y.end(), 0.0);
   for (std::size_t j = 0; j < g.ny; ++j)
     for (std::size_t i = 0; i < g.nx; ++i) {
       const std::size_t c = g.at(i, j);
       if (!g.soil[c]) continue;
       double sum = 0.0;
-      const long li = static_cast<long>(i), lj = static_cast<long>(j);
-      if (g.is_soil(li - 1, lj)) sum += g.between(c, c - 1) * (h[c] - h[c - 1]);
-      if (g.is_soil(li + 1, lj)) sum += g.between(c, c + 1) * (h[c] - h[c + 1]);
-      if (g.is_soil(li, lj - 1)) sum += g.between(c, c - g.nx) * (h[c] - h[c - g.nx]);
-      if (g.is_soil(li, lj + 1)) sum += g.between(c, c + g.nx) * (h[c] - h[c + g.nx]);
+      g.each_neighbour(i, j, [&](std::size_t n) { sum += g.between(c, n) * (h[c] - h[n]); });
       y[c] = sum;
     }
   for (std::size_t f = 0; f < g.faces.size(); ++f)
-    if (!std::isnan(held.head[f])) y[g.faces[f].cell] += 2.0 * h[g.faces[f].cell];
+    if (!std::isnan(held[f])) y[g.faces[f].cell] += 2.0 * h[g.faces[f].cell];
 }
 
 double dot(const std::vector<double>& a, const std::vector<double>& b) {
@@ -77,22 +88,17 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
 
 // Jacobi-preconditioned conjugate gradients from h (the operator is symmetric positive definite
 // while a face is held: the reservoir's always is).
-void solve(const Grid& g, const Held& held, std::vector<double>& h) {
+void solve(const Grid& g, const std::vector<double>& held, std::vector<double>& h) {
   const std::size_t n = g.nx * g.ny;
   std::vector<double> b(n, 0.0), diag(n, 0.0), r(n), z(n), p(n), q(n, 0.0);
   for (std::size_t j = 0; j < g.ny; ++j)
     for (std::size_t i = 0; i < g.nx; ++i) {
       const std::size_t c = g.at(i, j);
-      if (!g.soil[c]) continue;
-      const long li = static_cast<long>(i), lj = static_cast<long>(j);
-      if (g.is_soil(li - 1, lj)) diag[c] += g.between(c, c - 1);
-      if (g.is_soil(li + 1, lj)) diag[c] += g.between(c, c + 1);
-      if (g.is_soil(li, lj - 1)) diag[c] += g.between(c, c - g.nx);
-      if (g.is_soil(li, lj + 1)) diag[c] += g.between(c, c + g.nx);
+      if (g.soil[c]) g.each_neighbour(i, j, [&](std::size_t m) { diag[c] += g.between(c, m); });
     }
   for (std::size_t f = 0; f < g.faces.size(); ++f)
-    if (!std::isnan(held.head[f])) {
-      b[g.faces[f].cell] += 2.0 * held.head[f];
+    if (!std::isnan(held[f])) {
+      b[g.faces[f].cell] += 2.0 * held[f];
       diag[g.faces[f].cell] += 2.0;
     }
   apply(g, held, h, q);
@@ -132,9 +138,7 @@ void check_phreatic_section(const EmbankmentSection& s, double spacing) {
       << spacing << " m cells";
     throw std::invalid_argument(m.str());
   }
-  double top = s.base;
-  for (const auto& p : s.surface) top = std::max(top, p[1]);
-  if (!(top > s.base))
+  if (!(s.top() > s.base))
     throw std::invalid_argument("phreatic line: the ground is not above the base");
   if (!(s.upstream_level > s.base))
     throw std::invalid_argument("phreatic line: the reservoir's level is not above the base");
@@ -143,13 +147,8 @@ void check_phreatic_section(const EmbankmentSection& s, double spacing) {
 PhreaticLine solve_phreatic_line(const EmbankmentSection& s, double spacing) {
   check_phreatic_section(s, spacing);
   const double cells = std::round((s.surface.back()[0] - s.surface.front()[0]) / spacing);
-  double top = s.base, crest_from = 0.0, crest_to = 0.0;
-  for (const auto& p : s.surface) top = std::max(top, p[1]);
-  for (const auto& p : s.surface)
-    if (p[1] >= top - 1e-12) crest_to = p[0];
-  for (auto it = s.surface.rbegin(); it != s.surface.rend(); ++it)
-    if ((*it)[1] >= top - 1e-12) crest_from = (*it)[0];
-  const double crest = 0.5 * (crest_from + crest_to);  // up- and downstream sides part here
+  const double top = s.top(), crest = s.crest();  // the up- and downstream sides part at crest
+  const PiecewiseLinear ground(s.surface);
 
   Grid g;
   g.nx = static_cast<std::size_t>(cells);
@@ -158,7 +157,7 @@ PhreaticLine solve_phreatic_line(const EmbankmentSection& s, double spacing) {
   g.soil.assign(g.nx * g.ny, 0);
   for (std::size_t j = 0; j < g.ny; ++j)
     for (std::size_t i = 0; i < g.nx; ++i)
-      g.soil[g.at(i, j)] = g.z(j) < s.ground_at(g.x0 + (static_cast<double>(i) + 0.5) * spacing);
+      g.soil[g.at(i, j)] = g.z(j) < ground.at(g.x0 + (static_cast<double>(i) + 0.5) * spacing);
   for (std::size_t j = 0; j < g.ny; ++j)
     for (std::size_t i = 0; i < g.nx; ++i) {
       if (!g.soil[g.at(i, j)]) continue;
@@ -176,8 +175,8 @@ PhreaticLine solve_phreatic_line(const EmbankmentSection& s, double spacing) {
   const std::size_t n = g.nx * g.ny;
   std::vector<double> h(n, s.upstream_level), next;
   g.conductance.assign(n, 1.0);
-  Held held{std::vector<double>(g.faces.size())};
-  const double fringe = 0.25 * spacing;  // the unsaturated conductivity's fall, e-fold
+  std::vector<double> held(g.faces.size());  // per open face: the head it holds, or NaN
+  const double fringe = 0.25 * spacing;      // the unsaturated conductivity's fall, e-fold
   auto hold = [&](const std::vector<double>& head) {
     for (std::size_t f = 0; f < g.faces.size(); ++f) {
       const OpenFace& o = g.faces[f];
@@ -189,7 +188,7 @@ PhreaticLine solve_phreatic_line(const EmbankmentSection& s, double spacing) {
       } else if (head[o.cell] > o.height) {
         v = o.height;  // a seepage face where water leaves
       }
-      held.head[f] = v;
+      held[f] = v;
     }
   };
   const int limit = 400;
@@ -220,13 +219,13 @@ PhreaticLine solve_phreatic_line(const EmbankmentSection& s, double spacing) {
   hold(h);
   out.exit_height = s.base;
   for (std::size_t f = 0; f < g.faces.size(); ++f) {
-    if (std::isnan(held.head[f])) continue;
-    const double q = 2.0 * (held.head[f] - h[g.faces[f].cell]);
+    if (std::isnan(held[f])) continue;
+    const double q = 2.0 * (held[f] - h[g.faces[f].cell]);
     if (g.faces[f].upstream) {
       out.discharge += q;
     } else {
       out.outflow -= q;
-      if (held.head[f] == g.faces[f].height)
+      if (held[f] == g.faces[f].height)
         out.exit_height = std::max(out.exit_height, g.faces[f].height);
     }
   }
@@ -251,8 +250,8 @@ PhreaticLine solve_phreatic_line(const EmbankmentSection& s, double spacing) {
     if (j == 0 && !g.soil[g.at(i, 0)]) line = std::max(s.base, water);  // no soil: the water's
     if (j > 0 && (j == g.ny || !g.soil[g.at(i, j)]) && h[g.at(i, j - 1)] - g.z(j - 1) >= 0.0) {
       // Saturated to the top: the water above it, or the ground (a seepage face).
-      const double ground = std::min(s.ground_at(out.x_of(i)), g.z(j - 1) + 0.5 * spacing);
-      line = std::max(ground, water);
+      const double surface = std::min(ground.at(out.x_of(i)), g.z(j - 1) + 0.5 * spacing);
+      line = std::max(surface, water);
     }
     out.line[i] = line;
   }

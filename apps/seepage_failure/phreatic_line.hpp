@@ -23,7 +23,8 @@ struct EmbankmentSection {
   std::vector<std::array<double, 2>> surface;
   double base = 0.0;
   double upstream_level = 0.0, downstream_level = 0.0;
-  double ground_at(double x) const;  // the profile's height at x, linear between its points
+  double top() const;    // the highest point of the ground (at least the base)
+  double crest() const;  // the middle of the ground's highest points: the sides part here
 };
 
 struct PhreaticLine {
