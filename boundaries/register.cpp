@@ -46,10 +46,9 @@ void register_walls(WallRegistry<D>& r) {
           auto& wall = ctx.sim.world.layers[ctx.layer];
           wall.add_tensor("stress");
           const WallContact contact = soil_contact(c, *ctx.solid);
-          const bool free_slip = contact.slip == WallContact::Slip::free_slip;
-          if (free_slip) wall.add_vector(kSlipVelocity);
+          if (contact.slip != WallContact::Slip::no_slip) wall.add_vector(kSlipVelocity);
           ctx.sim.components.push_back(std::make_unique<StressWall<D>>(
-              c.string("name"), ctx.layer, ctx.solid->layer(), free_slip));
+              c.string("name"), ctx.layer, ctx.solid->layer(), contact));
           ctx.solid->add_stress_wall(ctx.layer, contact);
           return;
         }

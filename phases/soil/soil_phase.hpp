@@ -147,8 +147,7 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     rates_stage.from(me, {"x", "v", "m", "rho", "stress", "artificial_stress"});
     for (const auto& wall : walls_) {
       std::vector<std::string> at_wall{"x", "v", "m", "rho", "stress"};
-      if (wall.contact.slip == WallContact::Slip::frictional) at_wall.push_back("normal");
-      if (wall.contact.slip == WallContact::Slip::free_slip) at_wall.push_back(kSlipVelocity);
+      if (wall.contact.slip != WallContact::Slip::no_slip) at_wall.push_back(kSlipVelocity);
       rates_stage.from(w.layers[wall.layer].name(), at_wall);
     }
     out.push_back(std::move(rates_stage));
@@ -452,36 +451,26 @@ struct SoilRates {
 };
 
 // The soil's sources by kind: the soil itself (artificial stress between soil particles), a
-// no-slip stress wall, a free-slip one (a mirror: its stress and velocity are the soil's reflected
-// in its plane, boundaries/stress_wall.hpp; a wall that copied the soil's shear and moved with each
-// particle did work on the sliding soil and grew a zero-stress column into a blow-up), a
-// frictional one (the shear traction on the wall plane limited; moving with the particle along
-// the wall where it is).
-enum class SoilSource { soil, no_slip_wall, free_slip_wall, frictional_wall };
+// no-slip stress wall, a free-slip or frictional one (a mirror: its stress and velocity are the
+// soil's reflected in its plane, with the friction traction in its shear where it slides,
+// boundaries/stress_wall.hpp; a wall that copied the soil's shear and moved with each particle did
+// work on the sliding soil and grew a zero-stress column into a blow-up).
+enum class SoilSource { soil, no_slip_wall, mirror_wall };
 
 template <int D, SoilSource Kind>
 struct SoilPairs {
   using MatD = Eigen::Matrix<double, D, D>;
   const SoilRates<D>* r;
   const std::vector<Mat3>* stress;                     // the source's stress
-  const std::vector<Vec<D>>* normal;                   // a frictional wall's normals; else null
-  double friction = 0.0;                               // a frictional wall's tan(phi_wall)
-  const std::vector<Vec<D>>* slip_velocity = nullptr;  // a free-slip wall's; else null
+  const std::vector<Vec<D>>* slip_velocity = nullptr;  // a mirror wall's; else null
 
   void interact(typename SoilRates<D>::Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
                 const Pair<D>& pr) const {
     const ParticleSet<D>& self = r->self;
     const ParticleSet<D>& o = *s.set;
-    const auto& sigma_j = *stress;
-    MatD stress_j = sigma_j[j].template topLeftCorner<D, D>();
+    const MatD stress_j = (*stress)[j].template topLeftCorner<D, D>();
     Vec<D> vj = o.v[j];
-    if constexpr (Kind == SoilSource::free_slip_wall) vj = (*slip_velocity)[j];
-    if constexpr (Kind == SoilSource::frictional_wall) {
-      const Vec<D> n = (*normal)[j];
-      if (n.squaredNorm() > 0.0 &&
-          cap_shear(r->sigma[i].template topLeftCorner<D, D>(), n, stress_j))
-        vj = self.v[i] - self.v[i].dot(n) * n;  // the wall moves with it along the wall
-    }
+    if constexpr (Kind == SoilSource::mirror_wall) vj = (*slip_velocity)[j];
     const double rho_i = self.rho[i], rho_j = o.rho[j], mj = o.m[j];
     const Vec<D> vij = self.v[i] - vj;
     acc.grad_v -= (mj / rho_j) * vij * pr.grad_w.transpose();  // sum V_j (v_j - v_i) (x) grad W
@@ -507,23 +496,6 @@ struct SoilPairs {
       acc.a_wall += mj * (stress_j / (rho_j * rho_j) - MatD::Identity() * viscous) * pr.grad_w;
     }
     acc.a += mj * stress_term * pr.grad_w;
-  }
-
-  // Coulomb on the wall plane: the shear traction the pair passes, the mean of the particle's
-  // and the wall's, at most tan(phi_wall) times their mean normal compression; the wall's own
-  // traction takes the difference, its normal and along-wall stresses stay. True where the
-  // limit holds the pair (sliding).
-  bool cap_shear(const MatD& sigma_i, const Vec<D>& n, MatD& sigma_w) const {
-    const Vec<D> ti = sigma_i * n, tw = sigma_w * n;
-    const double ni = n.dot(ti), nw = n.dot(tw);
-    const Vec<D> shear_i = ti - ni * n, shear_w = tw - nw * n;
-    const Vec<D> mean = 0.5 * (shear_i + shear_w);
-    const double limit = friction * std::max(0.0, -0.5 * (ni + nw)), size = mean.norm();
-    if (size <= limit) return false;
-    const Vec<D> held = size > 0.0 ? Vec<D>(mean * (limit / size)) : Vec<D>::Zero();
-    const Vec<D> change = 2.0 * held - shear_i - shear_w;
-    sigma_w += change * n.transpose() + n * change.transpose();
-    return true;
   }
 };
 
@@ -551,28 +523,17 @@ void SoilPhase<D>::rates(World<D>& w) {
                           forces_.data()};
   using Soil = SoilPairs<D, SoilSource::soil>;
   using NoSlip = SoilPairs<D, SoilSource::no_slip_wall>;
-  using FreeSlip = SoilPairs<D, SoilSource::free_slip_wall>;
-  using Frictional = SoilPairs<D, SoilSource::frictional_wall>;
-  SourcesOf<D, Soil> soil{{{layer_, &L}, {&dest, &L.tensor("stress"), nullptr}}};
+  using Mirror = SoilPairs<D, SoilSource::mirror_wall>;
+  SourcesOf<D, Soil> soil{{{layer_, &L}, {&dest, &L.tensor("stress")}}};
   // In the case's order: it orders the sums.
-  SourcesOf<D, std::variant<NoSlip, FreeSlip, Frictional>> walls;
+  SourcesOf<D, std::variant<NoSlip, Mirror>> walls;
   for (const auto& wall : walls_) {
     auto& W = w.layers[wall.layer];
-    const auto* stress = &W.tensor("stress");
-    switch (wall.contact.slip) {
-      case WallContact::Slip::no_slip:
-        walls.push_back({{wall.layer, &W}, NoSlip{&dest, stress, nullptr}});
-        break;
-      case WallContact::Slip::free_slip:
-        walls.push_back(
-            {{wall.layer, &W}, FreeSlip{&dest, stress, nullptr, 0.0, &W.vector(kSlipVelocity)}});
-        break;
-      case WallContact::Slip::frictional:
-        walls.push_back(
-            {{wall.layer, &W},
-             Frictional{&dest, stress, &W.vector("normal"), wall.contact.friction_coefficient}});
-        break;
-    }
+    if (wall.contact.slip == WallContact::Slip::no_slip)
+      walls.push_back({{wall.layer, &W}, NoSlip{&dest, &W.tensor("stress")}});
+    else
+      walls.push_back(
+          {{wall.layer, &W}, Mirror{&dest, &W.tensor("stress"), &W.vector(kSlipVelocity)}});
   }
   gather<D>(w.neighbours, layer_, L, w.kernel, dest, soil, walls);
 }
