@@ -151,3 +151,40 @@ walls:
   for (const auto& u : L.vector("displacement")) largest = std::max(largest, u.norm());
   EXPECT_LT(largest, 1e-6);
 }
+
+// The same law in 3D: the block 0.05 m wide at dx = 0.005 (-1.2 %; -3.1 % at dx = 0.01, -2.3 %
+// 0.02 m wide: its free sides).
+TEST(SoilWall, FrictionalBlockSlidesAtTheCoulombAccelerationIn3D) {
+  const double beta = 30.0, b = rad(beta);
+  const std::string text = "name: block3d\nparticles: {dx: 0.005}\ngravity: [" +
+                           std::to_string(kG * std::sin(b)) + ", 0, " +
+                           std::to_string(-kG * std::cos(b)) + R"(]
+time: {end: 1.0, cfl: 0.2}
+phases:
+  - {name: soil, model: soil, density: 2000,
+     law: {model: linear_elastic, young_modulus: 1.0e6, poisson_ratio: 0.3},
+     artificial_stress: {epsilon: 0}, damping: {coefficient: 0.05, until: 0.05},
+     initial_stress: {model: k0}, blocks: [{min: [0, 0, 0], max: [0.1, 0.05, 0.05]}]}
+walls:
+  - {name: base, holds: [soil], slip: frictional, friction_angle: )" +
+                           std::to_string(kWallFriction) + R"(,
+     block: {min: [-0.02, -0.015, -0.015], max: [0.3, 0.065, 0.0], normal: [0, 0, 1]}}
+)";
+  auto cs = build_case<3>(Config::load_string(text, "block3d.yaml"), builtin_registries<3>());
+  cs->sim.initialize();
+  auto& w = cs->sim.world;
+  const auto& L = w.layers[w.layer_index("soil")];
+  double st = 0, sv = 0, stt = 0, stv = 0, n = 0;
+  while (w.t < 0.2) {
+    cs->sim.step();
+    if (w.t < 0.05) continue;
+    double v = 0.0;
+    for (std::size_t i = 0; i < L.size(); ++i) v += L.v[i][0];
+    v /= static_cast<double>(L.size());
+    st += w.t, sv += v, stt += w.t * w.t, stv += w.t * v, n += 1;
+  }
+  const double a = (n * stv - st * sv) / (n * stt - st * st);
+  const double expected = kG * (std::sin(b) - std::cos(b) * std::tan(rad(kWallFriction)));
+  std::printf("3D, beta 30 deg: %.4f m/s^2 (Coulomb %.4f)\n", a, expected);
+  EXPECT_NEAR(a, expected, 0.02 * expected);
+}
