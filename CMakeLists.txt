@@ -90,7 +90,8 @@ add_library(geosph_io
 target_include_directories(geosph_io SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(geosph_io PUBLIC geosph_core ${HDF5_C_LIBRARIES} PRIVATE ${VTK_LIBRARIES})
 
-add_library(geosph_constitutive constitutive/eos/register.cpp constitutive/soil/register.cpp)
+add_library(geosph_constitutive constitutive/eos/register.cpp constitutive/soil/register.cpp
+                                constitutive/retention/register.cpp)
 target_link_libraries(geosph_constitutive PUBLIC geosph_core)
 
 add_library(geosph_phases phases/register.cpp phases/couplings/register.cpp)

@@ -57,6 +57,9 @@ void register_phases(PhaseRegistry<D>& r) {
        {"initial_stress.k0", "-", 0, 0.0, 10.0, "K0", false, "nu / (1 - nu)"},
        {"initial_stress.water_table", "m", 0, -1e300, 1e300, "buoyant weight below it", false,
         "none"},
+       ParamSpec::choice("rigid", {"false", "true"}, "false",
+                         "true: a fixed porous skeleton (no motion, no stress change, no time "
+                         "step of its own), for flow through it"),
        ParamSpec::table("blocks", "list of {min, max, velocity, surface, bottom}")},
       "soil skeleton (Bui et al. 2008): stress SPH with a law of the soil-model registry, "
       "artificial viscosity and stress, K0 start");

@@ -11,6 +11,7 @@
 
 #include "tests/case_runner.hpp"
 #include "tests/consolidation_scores.hpp"
+#include "tests/infiltration_series.hpp"
 
 using namespace geosph;
 using testing_support::terzaghi_scores;
@@ -322,4 +323,58 @@ TEST(Consolidation, TerzaghiDegreeOfConsolidation) {
 TEST(Consolidation, DISABLED_DegreeOfConsolidationByPorePressure) {
   for (const auto& c : terzaghi_scores())
     EXPECT_NEAR(c.by_pressure, c.terzaghi, 0.02) << "Tv " << c.tv;
+}
+
+// Srivastava & Yeh (1991) transient infiltration (REFERENCES 5): the pressure head at z = 100,
+// 75, 50, 25 and 10 cm within 0.3 cm of the analytic table at 10, 20 and 40 h, at dx = 1 cm
+// (0.05 / 0.08 / 0.07 cm measured; the shipped 5 mm 0.03 / 0.04 / 0.04).
+TEST(Infiltration, SrivastavaYehPressureHeadsWithinAMillimetreOrThree) {
+  const auto r = run_seepage_case("infiltration_srivastava_yeh/infiltration_srivastava_yeh.yaml",
+                                  {"particles.dx=0.01", "couplings.0.inflow.0.min=[-1, 0.99]",
+                                   "output.vtk=false", "output.hdf5=false"},
+                                  "srivastava_yeh");
+  const std::vector<std::pair<double, std::vector<double>>> table{
+      {36000.0, {-1.913, -6.179, -14.190, -16.499, -8.335}},
+      {72000.0, {-1.286, -2.489, -5.429, -8.849, -6.046}},
+      {144000.0, {-1.081, -1.230, -1.660, -2.244, -1.730}}};
+  const std::vector<std::string> probes{"psi_100", "psi_75", "psi_50", "psi_25", "psi_10"};
+  const auto& t = r.report.series.t;
+  for (const auto& [time, heads] : table) {
+    std::size_t k = 0;
+    for (std::size_t q = 0; q < t.size(); ++q)
+      if (std::fabs(t[q] - time) < std::fabs(t[k] - time)) k = q;
+    for (std::size_t p = 0; p < probes.size(); ++p) {
+      const double cm = 100.0 * r.report.series.of(probes[p])[k];
+      std::printf("t %.0f s %s: %.3f cm (analytic %.3f)\n", t[k], probes[p].c_str(), cm, heads[p]);
+      EXPECT_NEAR(cm, heads[p], 0.3) << probes[p] << " at " << time << " s";
+    }
+  }
+}
+
+// The linear 1D infiltration (REFERENCES 5): the shipped case at dx = 0.02 m, L2 of the pressure
+// head against the Terzaghi-type series below 5 % at Tv = 0.05, 0.2 and 0.5 (0.24 / 0.27 / 0.47 %
+// measured); tests/test_richards.cpp checks it particle by particle.
+TEST(Infiltration, LinearColumnFollowsTheSeries) {
+  const auto r = run_seepage_case("infiltration_linear/infiltration_linear.yaml",
+                                  {"output.vtk=false", "output.hdf5=false"}, "linear");
+  const double c = testing_support::kInfiltrationDiffusivity;
+  auto series = testing_support::linear_infiltration_head;
+  const auto& t = r.report.series.t;
+  for (double tv : {0.05, 0.2, 0.5}) {
+    std::size_t k = 0;
+    for (std::size_t q = 0; q < t.size(); ++q)
+      if (std::fabs(t[q] - tv / c) < std::fabs(t[k] - tv / c)) k = q;
+    double num = 0.0, den = 0.0;
+    for (int box = 0; box < 10; ++box) {
+      char name[16];
+      std::snprintf(name, sizeof name, "psi_%02d", box);
+      double exact = 0.0;  // the box's mean over its rows
+      for (int row = 0; row < 5; ++row) exact += series(0.1 * box + 0.01 + 0.02 * row, t[k]) / 5.0;
+      const double d = r.report.series.of(name)[k] - exact;
+      num += d * d;
+      den += exact * exact;
+    }
+    std::printf("Tv %.3f: L2 %.4f\n", c * t[k], std::sqrt(num / den));
+    EXPECT_LT(std::sqrt(num / den), 0.05) << "Tv " << tv;
+  }
 }

@@ -585,7 +585,7 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     const std::string model = cc.string("model");
     if (!reg.couplings.contains(model)) cc.fail("model", reg.couplings.unknown_message(model));
     cc.string("name", model);
-    CouplingContext<D> ctx{world, {}, wall_layers, reg.seepage_laws};
+    CouplingContext<D> ctx{world, {}, wall_layers, reg.seepage_laws, reg.retention_laws};
     std::vector<std::size_t> joined;
     for (const auto& layer : cc.words("between")) {
       joined.push_back(phase_named(cc, "between", layer, names));

@@ -1,6 +1,6 @@
 // The one entry point of a geosph plugin: a shared library named in a case (`plugins: [lib.so]`)
-// that adds soil laws, equations of state and seepage laws to the registries without touching
-// the tree.
+// that adds soil laws, equations of state, seepage and retention laws to the registries without
+// touching the tree.
 //
 //   #include "apps/case/plugin_api.hpp"
 //   GEOSPH_PLUGIN(registries) {
@@ -13,11 +13,12 @@
 #pragma once
 
 #include "constitutive/eos/equation_of_state.hpp"
+#include "constitutive/retention/retention_law.hpp"
 #include "constitutive/soil/soil_model.hpp"
 #include "phases/couplings/seepage_law.hpp"
 
 // Raised whenever PluginRegistries or the interfaces it carries change shape.
-#define GEOSPH_PLUGIN_API_VERSION 3
+#define GEOSPH_PLUGIN_API_VERSION 4
 
 namespace geosph {
 
@@ -26,6 +27,7 @@ struct PluginRegistries {
   SoilModelRegistry& soil_models;
   EosRegistry& eos;
   SeepageLawRegistry& seepage_laws;
+  RetentionLawRegistry& retention_laws;
 };
 
 }  // namespace geosph

@@ -47,7 +47,8 @@ void load_plugin(const std::string& library, Registries<D>& registries) {
     throw std::runtime_error("'" + library + "' was built for plugin API " +
                              std::to_string(version()) + ", this geosph has " +
                              std::to_string(GEOSPH_PLUGIN_API_VERSION) + "; rebuild it");
-  PluginRegistries r{registries.soil_models, registries.eos, registries.seepage_laws};
+  PluginRegistries r{registries.soil_models, registries.eos, registries.seepage_laws,
+                     registries.retention_laws};
   try {
     enter(r);
   } catch (const std::exception& e) {

@@ -15,6 +15,7 @@ void register_builtins(Registries<D>& r) {
   register_loads<D>(r.loads);
   register_flow_boundaries<D>(r.boundaries);
   register_seepage_laws(r.seepage_laws);
+  register_retention_laws(r.retention_laws);
   register_probes<D>(r.probes);
   register_results(r.results);
 }

@@ -5,6 +5,7 @@
 #include "boundaries/load_model.hpp"
 #include "boundaries/wall_model.hpp"
 #include "constitutive/eos/equation_of_state.hpp"
+#include "constitutive/retention/retention_law.hpp"
 #include "constitutive/soil/soil_model.hpp"
 #include "core/kernel_registry.hpp"
 #include "core/run/probes/probe.hpp"
@@ -28,6 +29,7 @@ struct Registries {
   LoadRegistry<D> loads{"load model"};
   FlowBoundaryRegistry<D> boundaries{"boundary model"};
   SeepageLawRegistry seepage_laws{"seepage model"};
+  RetentionLawRegistry retention_laws{"retention model"};
   ProbeRegistry<D> probes{"probe"};
   ResultRegistry results{"result"};
 };

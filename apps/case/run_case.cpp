@@ -156,6 +156,7 @@ std::string describe_models(const std::vector<std::string>& plugins) {
   describe(os, r.loads);
   describe(os, r.boundaries);
   describe(os, r.seepage_laws);
+  describe(os, r.retention_laws);
   describe(os, r.probes);
   describe(os, r.results);
   return os.str();

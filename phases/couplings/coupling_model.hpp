@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "constitutive/retention/retention_law.hpp"
 #include "core/config.hpp"
 #include "core/phase.hpp"
 #include "core/registry.hpp"
@@ -24,6 +25,7 @@ struct CouplingContext {
   // Per wall of the case: the wall layer made for each layer it holds, by held layer's name.
   std::vector<std::map<std::string, std::size_t>> walls;
   const SeepageLawRegistry& seepage_laws;
+  const RetentionLawRegistry& retention_laws;
   bool overlapping = false;  // set by the factory: the joined layers' blocks may overlap
 };
 

@@ -1,5 +1,6 @@
 #include "phases/couplings/coupling_model.hpp"
 #include "phases/couplings/kozeny_carman_law.hpp"
+#include "phases/couplings/richards_config.hpp"
 #include "phases/couplings/seepage_config.hpp"
 #include "phases/couplings/seepage_laws.hpp"
 
@@ -25,6 +26,31 @@ void register_couplings(CouplingRegistry<D>& r) {
                          "conjugate gradients, dearer)")},
       "saturated soil and pore water as overlapping layers: porosity, pore pressure, buoyancy, "
       "implicit drag from a seepage law");
+  r.add(
+      "richards",
+      [](const Config& c, CouplingContext<D>& ctx) -> std::unique_ptr<Component<D>> {
+        return make_richards_coupling<D>(c, ctx);
+      },
+      {ParamSpec::words("between", "the soil layer it acts on: [soil] (with porosity)"),
+       ParamSpec::table("retention", "a retention law {model: van_genuchten, ...}"),
+       {"hydraulic_conductivity", "m/s", NAN, 0.0, 1e300, "k_sat, saturated", true},
+       {"specific_storage", "1/m", 0.0, 0.0, 1e300, "S_s where the pressure head is positive"},
+       {"water_density", "kg/m^3", 1000.0, 0.0, 1e300, "rho_w, for the pore pressure", true},
+       ParamSpec::table("initial_pressure_head",
+                        "m: a number, or [[height, pressure head], ...] along the vertical"),
+       ParamSpec::table("held", "list of {min, max, head or pressure_head}: heads held (m)",
+                        "none"),
+       ParamSpec::table("faces",
+                        "list of {wall, flux or pressure_head}: water in across a wall's face "
+                        "(m/s) or its pressure head held (m, a drained face); other walls are "
+                        "impermeable",
+                        "none"),
+       ParamSpec::table("inflow",
+                        "list of {min, max, flux}: water in per unit area, m/s (a number or "
+                        "[[time, flux], ...])",
+                        "none")},
+      "unsaturated flow as a field on the soil's particles (mixed-form Richards): water content, "
+      "pressure head from a retention law, SPH divergence of k grad H");
 }
 
 template void register_couplings<2>(CouplingRegistry<2>&);

@@ -48,6 +48,7 @@ std::unique_ptr<SoilPhase<D>> make_soil_phase(const Config& c, World<D>& w, std:
   p.damping = dmp.number("coefficient", 0.0, Range::closed(0.0, 1.0));
   p.damping_until = dmp.number("until", 0.0, Range::non_negative());
   dmp.done();
+  p.rigid = c.boolean("rigid", false);
   const Config init = c.child_or_empty("initial_stress");
   const std::string kind = init.choice("model", "k0", {"k0", "none"});
   setup.k0_initial = kind == "k0";

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -36,6 +37,7 @@ struct SoilParameters {
   double damping_until = 0.0;                // s
   double density = 2000.0;                   // kg/m^3
   double young_modulus = 1e7;                // for the sound speed of the viscosity and damping
+  bool rigid = false;  // a fixed porous skeleton: no motion, no stress change, no time step
 };
 
 // The soil's start: its particles' density and the geostatic stress.
@@ -182,6 +184,7 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   // velocity gradient of this evaluation.
   void stress_rates(World<D>& w) {
     auto& L = w.layers[layer_];
+    if (p_.rigid) return;  // its rates stay zero
     const std::size_t n = L.owned(), n_state = state_names_.size();
     std::vector<double>* state[kMaxState];
     std::vector<double>* state_rate[kMaxState];
@@ -274,6 +277,7 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   }
 
   double max_dt(const World<D>& w) const override {
+    if (p_.rigid) return std::numeric_limits<double>::infinity();
     const auto& L = w.layers[layer_];
     const auto [v_max, a_max] = max_speed_and_acceleration(L);
     const double h = kernel_h(w.kernel);
@@ -502,6 +506,14 @@ struct SoilPairs {
 template <int D>
 void SoilPhase<D>::rates(World<D>& w) {
   auto& L = w.layers[layer_];
+  if (p_.rigid) {
+    // Held where it was placed: neither its stress nor gravity moves it, no strain rate.
+    for (auto& a : L.a) a.setZero();
+    velocity_gradient_.assign(L.owned(), MatD::Zero());
+    const Vec<D> zero = Vec<D>::Zero();
+    forces_.assign(L.owned(), SoilPairForces<D>{zero, zero, zero, zero});
+    return;
+  }
   const double h = kernel_h(w.kernel);
   const double c = std::sqrt(p_.young_modulus / p_.density);  // as the seed paper's viscosity
   const double damping = (p_.damping > 0.0 && w.t < p_.damping_until)

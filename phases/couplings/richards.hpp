@@ -1,0 +1,402 @@
+// Unsaturated flow in a soil layer as a field on its own particles (mixed-form Richards, the
+// single-layer alternative to pore water as particles): each soil particle carries its volumetric
+// water content theta and the pressure head psi it sets through the retention law, theta =
+// n S(-psi) (+ S_s psi where saturated). With the total head H = psi + z (z the height against
+// gravity),
+//   d theta_i / dt = sum_j V_j (K_i + K_j) (H_i - H_j) x_ij . grad W_ij / (r^2 + 0.01 h^2) + q_i,
+// K = k_sat k_r(S_e): the SPH divergence of K grad H (Brookshaw 1985, Cleary & Monaghan 1999,
+// with the arithmetic mean of K that Richards solvers take), conservative pair by pair. Walls
+// that hold the soil are impermeable: each wall particle takes the head and conductivity of the
+// soil particle at its mirror image in the wall's face (wall_heads), or the odd image of a
+// pressure head held on the face (a drained face). Held zones keep a head (the ground under a
+// water table); inflow zones take a flux per unit area (infiltration, rain). Explicit in time:
+// the step is at most h^2 C / (2 K) per particle, C = d theta / d psi.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "constitutive/retention/retention_law.hpp"
+#include "core/kernel.hpp"
+#include "core/pair_loop.hpp"
+#include "core/piecewise_linear.hpp"
+#include "core/world.hpp"
+
+namespace geosph {
+
+inline const std::string kPressureHead = "pressure_head", kWaterContent = "water_content",
+                         kWaterContentRate = "water_content_rate", kSaturation = "saturation",
+                         kTotalHead = "total_head";
+
+template <int D>
+struct HeadZone {
+  Vec<D> min, max;
+  double total_head = 0.0;     // H held, m (when not by pressure head)
+  double pressure_head = NAN;  // psi held, m, where given
+  bool contains(const Vec<D>& x) const {
+    return (x.array() >= min.array()).all() && (x.array() <= max.array()).all();
+  }
+};
+
+template <int D>
+struct InflowZone {
+  Vec<D> min, max;
+  PiecewiseLinear flux{{{0.0, 0.0}}};  // m/s into the soil per unit area, against time
+  bool contains(const Vec<D>& x) const {
+    return (x.array() >= min.array()).all() && (x.array() <= max.array()).all();
+  }
+};
+
+struct RichardsParameters {
+  double porosity = 0.4;
+  double saturated_conductivity = 1e-5;  // k_sat, m/s
+  double specific_storage = 0.0;         // S_s, 1/m, where psi > 0
+  double unit_weight = 9810.0;           // gamma_w, Pa per metre of head, for the pore pressure
+};
+
+template <int D>
+class RichardsCoupling final : public Component<D> {
+ public:
+  RichardsCoupling(std::size_t soil, std::vector<std::size_t> walls, RichardsParameters p,
+                   std::unique_ptr<RetentionLaw> law, std::vector<HeadZone<D>> held,
+                   std::vector<InflowZone<D>> inflow, PiecewiseLinear initial,
+                   std::map<std::size_t, PiecewiseLinear> wall_flux = {},
+                   std::map<std::size_t, PiecewiseLinear> wall_pressure = {})
+      : soil_(soil),
+        walls_(std::move(walls)),
+        p_(p),
+        law_(std::move(law)),
+        held_(std::move(held)),
+        inflow_(std::move(inflow)),
+        initial_(std::move(initial)),
+        wall_flux_(std::move(wall_flux)),
+        wall_pressure_(std::move(wall_pressure)) {}
+
+  std::string name() const override { return "richards"; }
+
+  void declare_fields(ParticleSet<D>& soil, std::vector<ParticleSet<D>*> walls) const {
+    for (const auto& f : {kPressureHead, kWaterContent, kWaterContentRate, kSaturation, kTotalHead,
+                          std::string("pore_pressure"), std::string("hydraulic_conductivity")})
+      soil.add_scalar(f);
+    for (auto* w : walls) {
+      w->add_scalar(kTotalHead);
+      w->add_scalar("hydraulic_conductivity");
+    }
+  }
+
+  // The initial pressure head, from the case's profile against height.
+  void start(World<D>& w) override {
+    auto& L = w.layers[soil_];
+    auto& psi = L.scalar(kPressureHead);
+    auto& theta = L.scalar(kWaterContent);
+    for (std::size_t i = 0; i < L.size(); ++i) {
+      psi[i] = initial_.at(height(w, L.x[i]));
+      theta[i] = water_content(psi[i]);
+    }
+    hold(w);
+    derived(w);
+  }
+
+  std::vector<Stage<D>> stages(const World<D>& w) override {
+    const std::string soil = w.layers[soil_].name();
+    std::vector<Stage<D>> out;
+    for (std::size_t wl : walls_) {
+      const std::string wall = w.layers[wl].name();
+      Stage<D> st{"wall total head from the soil (impermeable)",
+                  wall,
+                  {},
+                  {},
+                  fields_of(wall, {"x", "normal"}),
+                  fields_of(wall, {kTotalHead, "hydraulic_conductivity"}),
+                  [this, wl](World<D>& world) { wall_heads(world, wl); }};
+      st.from(soil, {"x", kTotalHead, "hydraulic_conductivity"});
+      out.push_back(std::move(st));
+    }
+    Stage<D> rate{"soil water content rate (Richards)",
+                  soil,
+                  {},
+                  {},
+                  fields_of(soil, {"x", kTotalHead, "hydraulic_conductivity"}),
+                  fields_of(soil, {kWaterContentRate}),
+                  [this](World<D>& world) { rates(world); }};
+    rate.from(soil, {"x", "m", "rho", kTotalHead, "hydraulic_conductivity"});
+    for (std::size_t wl : walls_)
+      rate.from(w.layers[wl].name(), {"x", "m", "rho", kTotalHead, "hydraulic_conductivity"});
+    out.push_back(std::move(rate));
+    return out;
+  }
+
+  std::vector<TimeLevel> time_levels(const World<D>&) const override {
+    return {{soil_, kWaterContent, kWaterContentRate, Advance::forward}};
+  }
+
+  // The pressure head, saturation, conductivity and total head of the new water content.
+  void after_advance(World<D>& w) override {
+    auto& L = w.layers[soil_];
+    auto& psi = L.scalar(kPressureHead);
+    const auto& theta = L.scalar(kWaterContent);
+    const long n = static_cast<long>(L.owned());
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) psi[i] = pressure_head(theta[i]);
+    hold(w);
+    derived(w);
+  }
+
+  // Explicit diffusion: h^2 C / (2 K) at each free particle.
+  double max_dt(const World<D>& w) const override {
+    const auto& L = w.layers[soil_];
+    const auto& psi = L.scalar(kPressureHead);
+    const auto& k = L.scalar("hydraulic_conductivity");
+    const double h = kernel_h(w.kernel);
+    double dt = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      // Saturated without storage, a particle is held at zero pressure head (it stores what
+      // comes in beyond its pores and gives it back): it sets no step.
+      if (held(L.x[i]) || (psi[i] >= 0.0 && p_.specific_storage <= 0.0)) continue;
+      const double c = capacity(psi[i]);
+      if (k[i] > 0.0) dt = std::min(dt, 0.5 * h * h * c / k[i]);
+    }
+    return dt;
+  }
+
+ private:
+  // The elevation head z against gravity: none without gravity.
+  static double elevation(const World<D>& w, const Vec<D>& x) {
+    const double g = w.gravity.norm();
+    return g > 0.0 ? -w.gravity.dot(x) / g : 0.0;
+  }
+  // The height of an initial profile: the elevation, or the last axis without gravity.
+  static double height(const World<D>& w, const Vec<D>& x) {
+    return w.gravity.norm() > 0.0 ? elevation(w, x) : x[D - 1];
+  }
+  double water_content(double psi) const {
+    if (psi > 0.0) return p_.porosity + p_.specific_storage * psi;
+    return p_.porosity * law_->saturation(-psi);
+  }
+  double pressure_head(double theta) const {
+    if (theta >= p_.porosity)
+      return p_.specific_storage > 0.0 ? (theta - p_.porosity) / p_.specific_storage : 0.0;
+    const double sr = law_->residual_saturation();
+    const double se = (theta / p_.porosity - sr) / (1.0 - sr);
+    return -law_->suction_head(se);
+  }
+  // C = d theta / d psi.
+  double capacity(double psi) const {
+    if (psi > 0.0) return p_.specific_storage;
+    return p_.porosity * (1.0 - law_->residual_saturation()) * law_->saturation_slope(-psi) +
+           p_.specific_storage;
+  }
+  bool held(const Vec<D>& x) const {
+    for (const auto& z : held_)
+      if (z.contains(x)) return true;
+    return false;
+  }
+
+  void hold(World<D>& w) {
+    auto& L = w.layers[soil_];
+    auto& psi = L.scalar(kPressureHead);
+    auto& theta = L.scalar(kWaterContent);
+    for (std::size_t i = 0; i < L.owned(); ++i)
+      for (const auto& z : held_)
+        if (z.contains(L.x[i])) {
+          psi[i] =
+              std::isnan(z.pressure_head) ? z.total_head - elevation(w, L.x[i]) : z.pressure_head;
+          theta[i] = water_content(psi[i]);
+          break;
+        }
+  }
+
+  void derived(World<D>& w) {
+    auto& L = w.layers[soil_];
+    const auto& psi = L.scalar(kPressureHead);
+    auto& s = L.scalar(kSaturation);
+    auto& head = L.scalar(kTotalHead);
+    auto& pore = L.scalar("pore_pressure");
+    auto& k = L.scalar("hydraulic_conductivity");
+    for (std::size_t i = 0; i < L.size(); ++i) {
+      const double suction = -psi[i];
+      s[i] = law_->saturation(suction);
+      k[i] = p_.saturated_conductivity *
+             law_->relative_permeability(law_->effective_saturation(suction));
+      head[i] = psi[i] + elevation(w, L.x[i]);
+      pore[i] = p_.unit_weight * psi[i];
+    }
+  }
+
+  // A wall particle's head and conductivity: those of the soil particle at its mirror image in
+  // the wall's face (the soil and the wall on one lattice, the face half a spacing past the
+  // wall's last row), so that a pair and its image pass the same water and none crosses the
+  // face; a head held on the face takes the odd image, 2 H_face - H; a flux q across it adds
+  // the gradient -q / K. A wall particle whose image is no soil particle (past the soil's edge)
+  // takes no part. (A fitted value is not enough: its O(h^2) error is O(1) in the Laplacian,
+  // 20 % beside the wall in the first try.)
+  void wall_heads(World<D>& w, std::size_t wall) {
+    auto& W = w.layers[wall];
+    const auto& S = w.layers[soil_];
+    auto& behind = behind_[wall];
+    if (behind.size() != W.size()) behind = face_distances(W, w.dx);
+    auto& head = W.scalar(kTotalHead);
+    auto& conductivity = W.scalar("hydraulic_conductivity");
+    const auto& normal = W.vector("normal");
+    const auto& soil_head = S.scalar(kTotalHead);
+    const auto& soil_k = S.scalar("hydraulic_conductivity");
+    const double flux = wall_flux_.count(wall) ? wall_flux_.at(wall).at(w.t) : 0.0;
+    const double face_pressure = wall_pressure_.count(wall) ? wall_pressure_.at(wall).at(w.t) : NAN;
+    const double tolerance = 0.25 * w.dx * 0.25 * w.dx, off_lattice = 0.75 * w.dx * 0.75 * w.dx;
+    const long n = static_cast<long>(W.size());
+    long misplaced = 0;  // images between lattice points: the wall is off the soil's lattice
+#pragma omp parallel for schedule(static) reduction(+ : misplaced)
+    for (long ii = 0; ii < n; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      const Vec<D> image = W.x[i] + 2.0 * behind[i] * normal[i];
+      double nearest = std::numeric_limits<double>::infinity();
+      std::size_t found = S.size();
+      w.neighbours.visit(image, soil_, S.x, [&](std::uint32_t j, const Vec<D>&, double r2) {
+        if (r2 < nearest) nearest = r2, found = j;
+      });
+      if (nearest > tolerance) {
+        if (nearest < off_lattice) ++misplaced;
+        found = S.size();
+      }
+      if (found == S.size()) {
+        head[i] = NAN;
+        conductivity[i] = 0.0;
+        continue;
+      }
+      conductivity[i] = soil_k[found];
+      head[i] = soil_head[found];
+      if (!std::isnan(face_pressure))
+        head[i] = 2.0 * (face_pressure + elevation(w, W.x[i] + behind[i] * normal[i])) - head[i];
+      else if (flux != 0.0 && conductivity[i] > 0.0)
+        head[i] += 2.0 * behind[i] * flux / conductivity[i];
+    }
+    if (misplaced > 0)
+      throw std::invalid_argument(
+          "richards: wall '" + W.name() + "' is not on the lattice of soil layer '" + S.name() +
+          "' (" + std::to_string(misplaced) +
+          " of its particles mirror to between soil particles): place its block whole spacings "
+          "from the soil's, its face where the soil ends");
+  }
+  // Each wall particle's distance behind its face: half a spacing past the particles furthest
+  // along the normal, where the wall's particles share one normal (a block); else none.
+  static std::vector<double> face_distances(const ParticleSet<D>& W, double dx) {
+    const auto& n = W.vector("normal");
+    std::vector<double> out(W.size(), 0.0);
+    if (W.size() == 0) return out;
+    for (const auto& v : n)
+      if ((v - n[0]).norm() > 1e-9) return out;
+    double face = -std::numeric_limits<double>::infinity();
+    for (const auto& x : W.x) face = std::max(face, n[0].dot(x));
+    face += 0.5 * dx;
+    for (std::size_t i = 0; i < W.size(); ++i) out[i] = face - n[0].dot(W.x[i]);
+    return out;
+  }
+
+  struct Rates {
+    using Acc = double;
+    const ParticleSet<D>& soil;
+    const std::vector<double>& head;
+    const std::vector<double>& conductivity;
+    std::vector<double>& rate;
+    const std::vector<double>& source;
+    double eta2;
+    Acc initialize(std::size_t) const { return 0.0; }
+    void update(std::size_t i, const Acc& acc) const { rate[i] = acc + source[i]; }
+  };
+  struct SoilPairs {
+    const Rates* r;
+    void interact(double& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
+                  const Pair<D>& pr) const {
+      const ParticleSet<D>& o = *s.set;
+      acc += o.m[j] / o.rho[j] * (r->conductivity[i] + r->conductivity[j]) *
+             (r->head[i] - r->head[j]) * pr.xij.dot(pr.grad_w) / (pr.r * pr.r + r->eta2);
+    }
+  };
+  struct WallPairs {
+    const Rates* r;
+    const std::vector<double>* wall_head;
+    const std::vector<double>* wall_conductivity;
+    void interact(double& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
+                  const Pair<D>& pr) const {
+      const ParticleSet<D>& o = *s.set;
+      const double hj = (*wall_head)[j];
+      if (std::isnan(hj)) return;
+      acc += o.m[j] / o.rho[j] * (r->conductivity[i] + (*wall_conductivity)[j]) *
+             (r->head[i] - hj) * pr.xij.dot(pr.grad_w) / (pr.r * pr.r + r->eta2);
+    }
+  };
+
+  void rates(World<D>& w) {
+    auto& L = w.layers[soil_];
+    source_.assign(L.owned(), 0.0);
+    // Inflow: the zone's flux times the area its free particles cover seen from above (one
+    // spacing square per column of particles), shared by their volume.
+    const int up = vertical_axis(w);
+    for (const auto& z : inflow_) {
+      double volume = 0.0;
+      columns_.clear();
+      const Vec<D>* origin = nullptr;  // columns counted from a particle of the zone
+      for (std::size_t i = 0; i < L.owned(); ++i) {
+        if (!z.contains(L.x[i]) || held(L.x[i])) continue;
+        volume += L.m[i] / L.rho[i];
+        if (!origin) origin = &L.x[i];
+        std::array<long, 2> cell{0, 0};
+        for (int d = 0, k = 0; d < D; ++d)
+          if (d != up)
+            cell[static_cast<std::size_t>(k++)] = std::lround((L.x[i][d] - (*origin)[d]) / w.dx);
+        columns_.push_back(cell);
+      }
+      if (volume <= 0.0) continue;
+      std::sort(columns_.begin(), columns_.end());
+      const auto distinct = std::unique(columns_.begin(), columns_.end()) - columns_.begin();
+      const double area = static_cast<double>(distinct) * std::pow(w.dx, D - 1);
+      const double per_volume = z.flux.at(w.t) * area / volume;
+      for (std::size_t i = 0; i < L.owned(); ++i)
+        if (z.contains(L.x[i]) && !held(L.x[i])) source_[i] += per_volume;
+    }
+    auto& rate = L.scalar(kWaterContentRate);
+    const double h = kernel_h(w.kernel);
+    const Rates dest{L,       L.scalar(kTotalHead), L.scalar("hydraulic_conductivity"), rate,
+                     source_, 0.01 * h * h};
+    SourcesOf<D, SoilPairs> soil{{{soil_, &L}, {&dest}}};
+    SourcesOf<D, WallPairs> walls;
+    for (std::size_t wl : walls_)
+      walls.push_back({{wl, &w.layers[wl]},
+                       {&dest, &w.layers[wl].scalar(kTotalHead),
+                        &w.layers[wl].scalar("hydraulic_conductivity")}});
+    gather<D>(w.neighbours, soil_, L, w.kernel, dest, soil, walls);
+    for (std::size_t i = 0; i < L.owned(); ++i)
+      if (held(L.x[i])) rate[i] = 0.0;
+  }
+
+  // The axis nearest to gravity (the last where there is none): the vertical of an inflow zone.
+  static int vertical_axis(const World<D>& w) {
+    int up = D - 1;
+    double best = 0.0;
+    for (int d = 0; d < D; ++d)
+      if (std::fabs(w.gravity[d]) > best) best = std::fabs(w.gravity[d]), up = d;
+    return up;
+  }
+
+  std::size_t soil_;
+  std::vector<std::size_t> walls_;
+  RichardsParameters p_;
+  std::unique_ptr<RetentionLaw> law_;
+  std::vector<HeadZone<D>> held_;
+  std::vector<InflowZone<D>> inflow_;
+  PiecewiseLinear initial_;
+  std::vector<double> source_;                            // scratch: the inflow per particle
+  std::vector<std::array<long, 2>> columns_;              // scratch: an inflow zone's columns
+  std::map<std::size_t, std::vector<double>> behind_;     // per wall layer: face distances
+  std::map<std::size_t, PiecewiseLinear> wall_flux_;      // walls water enters through
+  std::map<std::size_t, PiecewiseLinear> wall_pressure_;  // drained faces: psi held
+};
+
+}  // namespace geosph

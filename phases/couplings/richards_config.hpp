@@ -1,0 +1,100 @@
+// Reads a Richards coupling of a case: the soil layer it acts on (one, with its porosity), the
+// retention law from the registry, the saturated conductivity, the initial pressure head (a
+// number or a profile against height), held-head zones and inflow zones.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "core/phase.hpp"
+#include "phases/couplings/coupling_model.hpp"
+#include "phases/couplings/richards.hpp"
+
+namespace geosph {
+
+template <int D>
+std::unique_ptr<RichardsCoupling<D>> make_richards_coupling(const Config& c,
+                                                            CouplingContext<D>& ctx) {
+  if (ctx.between.size() != 1 || !ctx.between[0]->solid())
+    c.fail("between", "a richards coupling acts on one soil layer: [soil]");
+  Phase<D>* soil = ctx.between[0];
+  auto& world = ctx.world;
+  const std::string soil_name = world.layers[soil->layer()].name();
+  const double grain = soil->solid()->grain_density();
+  if (grain <= 0.0)
+    c.fail("between",
+           "a richards coupling needs the porosity and grain_density of layer '" + soil_name + "'");
+  RichardsParameters p;
+  p.porosity = 1.0 - soil->wall_density() / grain;
+  p.saturated_conductivity = c.number("hydraulic_conductivity", Range::positive());
+  p.specific_storage = c.number("specific_storage", 0.0, Range::non_negative());
+  const double g = world.gravity.norm();
+  p.unit_weight = c.number("water_density", 1000.0, Range::positive()) * (g > 0.0 ? g : 9.81);
+  const Config lc = c.child("retention");
+  const std::string model = lc.string("model");
+  if (!ctx.retention_laws.contains(model))
+    lc.fail("model", ctx.retention_laws.unknown_message(model));
+  std::unique_ptr<RetentionLaw> law;
+  try {
+    law = ctx.retention_laws.create(model, lc);
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string(e.what()) + " (retention model '" + model + "')");
+  }
+  const PiecewiseLinear initial = piecewise_linear(c, "initial_pressure_head", "height");
+  std::vector<HeadZone<D>> held;
+  for (const auto& z : c.list("held")) {
+    HeadZone<D> zone{z.vec<D>("min"), z.vec<D>("max")};
+    if (z.has("pressure_head") == z.has("head"))
+      z.fail_here("a held zone gives head (total, m) or pressure_head (m), one of them");
+    if (z.has("pressure_head"))
+      zone.pressure_head = z.number("pressure_head");
+    else
+      zone.total_head = z.number("head");
+    z.done();
+    held.push_back(zone);
+  }
+  std::vector<InflowZone<D>> inflow;
+  for (const auto& z : c.list("inflow")) {
+    InflowZone<D> zone{z.vec<D>("min"), z.vec<D>("max"), piecewise_linear(z, "flux", "time")};
+    z.done();
+    inflow.push_back(std::move(zone));
+  }
+  // The walls that hold the soil are impermeable to it, but for those water enters through.
+  std::vector<std::size_t> walls;
+  std::vector<ParticleSet<D>*> wall_sets;
+  for (const auto& made : ctx.walls)
+    if (made.count(soil_name)) {
+      walls.push_back(made.at(soil_name));
+      wall_sets.push_back(&world.layers[walls.back()]);
+    }
+  // Walls with a face condition: a flux in, or a pressure head held (a drained face).
+  std::map<std::size_t, PiecewiseLinear> wall_flux, wall_pressure;
+  for (const auto& f : c.list("faces")) {
+    const std::string name = f.string("wall");
+    std::size_t layer = world.layers.size();
+    for (std::size_t wl : walls)
+      if (world.layers[wl].name() == name || world.layers[wl].name() == name + "_" + soil_name)
+        layer = wl;
+    if (layer == world.layers.size())
+      f.fail("wall", "no wall named '" + name + "' holds layer '" + soil_name + "'");
+    if (wall_flux.count(layer) || wall_pressure.count(layer))
+      f.fail("wall", "wall '" + name + "' has a face condition already");
+    if (f.has("flux") == f.has("pressure_head"))
+      f.fail_here("a face gives flux (m/s in) or pressure_head (m, held), one of them");
+    if (f.has("flux"))
+      wall_flux.emplace(layer, piecewise_linear(f, "flux", "time"));
+    else
+      wall_pressure.emplace(layer, piecewise_linear(f, "pressure_head", "time"));
+    f.done();
+  }
+  auto coupling = std::make_unique<RichardsCoupling<D>>(
+      soil->layer(), walls, p, std::move(law), std::move(held), std::move(inflow), initial,
+      std::move(wall_flux), std::move(wall_pressure));
+  coupling->declare_fields(world.layers[soil->layer()], wall_sets);
+  return coupling;
+}
+
+}  // namespace geosph

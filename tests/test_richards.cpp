@@ -1,0 +1,143 @@
+// The Richards coupling (unsaturated flow as a field on a rigid soil's particles): a hydrostatic
+// column stays; a closed column stores exactly what its inflow zone lets in; the 1D linear
+// infiltration follows the Terzaghi-type series (REFERENCES 5, L2 < 5 %); bad input is named.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "apps/case/case_builder.hpp"
+#include "tests/case_runner.hpp"
+#include "tests/infiltration_series.hpp"
+
+using namespace geosph;
+using testing_support::build_from_text;
+
+namespace {
+// A rigid column 1 m high and 0.04 m wide between impermeable walls, a top wall above it.
+std::string column_case(const std::string& gravity, const std::string& coupling) {
+  return R"(name: column
+particles: {dx: 0.02}
+gravity: )" +
+         gravity + R"(
+time: {end: 1.0e9, cfl: 0.25, scheme: verlet, dt_max: 1000}
+domain: {min: [-0.1, -0.1], max: [0.2, 1.2]}
+phases:
+  - {name: soil, model: soil, porosity: 0.3, grain_density: 2650, rigid: true,
+     law: {model: linear_elastic, young_modulus: 1.0e7, poisson_ratio: 0.3},
+     initial_stress: {model: none}, blocks: [{min: [0, 0], max: [0.04, 1.0]}]}
+couplings:
+  - {model: richards, between: [soil], )" +
+         coupling + R"(}
+walls:
+  - {name: left, holds: [soil], slip: free_slip, block: {min: [-0.06, -0.06], max: [0, 1.06], normal: [1, 0]}}
+  - {name: right, holds: [soil], slip: free_slip, block: {min: [0.04, -0.06], max: [0.1, 1.06], normal: [-1, 0]}}
+  - {name: base, holds: [soil], slip: free_slip, block: {min: [0, -0.06], max: [0.04, 0], normal: [0, 1]}}
+  - {name: top, holds: [soil], slip: free_slip, block: {min: [0, 1.0], max: [0.04, 1.06], normal: [0, -1]}}
+)";
+}
+
+double stored_water(const World<2>& w) {
+  const auto& L = w.layers[w.layer_index("soil")];
+  const auto& theta = L.scalar("water_content");
+  double v = 0.0;
+  for (std::size_t i = 0; i < L.size(); ++i) v += theta[i] * L.m[i] / L.rho[i];
+  return v;
+}
+}  // namespace
+
+TEST(Richards, HydrostaticColumnStays) {
+  auto cs = build_from_text(
+      column_case("[0, -9.81]",
+                  "retention: {model: van_genuchten, alpha: 3.6, n: 1.56}, "
+                  "hydraulic_conductivity: 1.0e-5, initial_pressure_head: [[0, -0.1], [1, -1.1]]"),
+      "column.yaml");
+  auto& w = cs->sim.world;
+  for (int k = 0; k < 200; ++k) cs->sim.step();
+  const auto& L = w.layers[w.layer_index("soil")];
+  const auto& psi = L.scalar("pressure_head");
+  for (std::size_t i = 0; i < L.size(); ++i) ASSERT_NEAR(psi[i], -0.1 - L.x[i][1], 1e-10);
+  EXPECT_GT(w.t, 1000.0);  // steps of the diffusion limit, not of the soil's sound speed
+}
+
+TEST(Richards, ClosedColumnStoresWhatItsInflowLetsIn) {
+  auto cs = build_from_text(
+      column_case("[0, -9.81]",
+                  "retention: {model: gardner, alpha: 10, residual_saturation: 0.15}, "
+                  "hydraulic_conductivity: 2.7778e-6, initial_pressure_head: -0.3, "
+                  "inflow: [{min: [-1, 0.98], max: [1, 2], flux: 2.5e-6}]"),
+      "column.yaml");
+  auto& w = cs->sim.world;
+  const double start = stored_water(w);
+  while (w.t < 36000.0) cs->sim.step();
+  const double in = 2.5e-6 * 0.04 * w.t;
+  EXPECT_NEAR(stored_water(w) - start, in, 1e-9 * in);
+}
+
+// The Terzaghi-type series of REFERENCES 5: the suction held at zero on the top face (the odd
+// image in the top wall), no flux at the base; C = k / (n gamma_w a_v) = 0.0170 m^2/s.
+TEST(Richards, LinearInfiltrationFollowsTheSeries) {
+  auto cs = build_from_text(
+      column_case("[0, 0]",
+                  "retention: {model: linear, slope: 0.981}, hydraulic_conductivity: 5.0e-3, "
+                  "initial_pressure_head: -0.5097, faces: [{wall: top, pressure_head: 0}]"),
+      "column.yaml");
+  auto& w = cs->sim.world;
+  const auto& L = w.layers[w.layer_index("soil")];
+  const auto& psi = L.scalar("pressure_head");
+  const double c = testing_support::kInfiltrationDiffusivity;
+  auto series = testing_support::linear_infiltration_head;
+  for (double tv : {0.05, 0.2, 0.5}) {
+    while (w.t < tv / c) cs->sim.step();
+    double num = 0.0, den = 0.0;
+    for (std::size_t i = 0; i < L.size(); ++i) {
+      const double exact = series(L.x[i][1], w.t);
+      num += (psi[i] - exact) * (psi[i] - exact);
+      den += exact * exact;
+    }
+    const double l2 = std::sqrt(num / den);
+    std::printf("Tv %.3f: L2 %.4f\n", c * w.t, l2);
+    EXPECT_LT(l2, 0.05) << "Tv " << tv;
+  }
+}
+
+TEST(Richards, BadInputIsNamed) {
+  auto message = [](const std::string& text) {
+    try {
+      build_from_text(text, "bad.yaml");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string fine =
+      "retention: {model: linear, slope: 1}, hydraulic_conductivity: 1.0e-3, "
+      "initial_pressure_head: -0.5";
+  EXPECT_NE(message(column_case("[0, 0]", fine + ", faces: [{wall: nowhere, flux: 1e-6}]"))
+                .find("no wall named 'nowhere'"),
+            std::string::npos);
+  EXPECT_NE(message(column_case("[0, 0]",
+                                "retention: {model: clay}, hydraulic_conductivity: "
+                                "1.0e-3, initial_pressure_head: -0.5"))
+                .find("clay"),
+            std::string::npos);
+  EXPECT_NE(message(column_case("[0, 0]", fine + ", held: [{min: [0, 0], max: [1, 1]}]"))
+                .find("head (total, m) or pressure_head"),
+            std::string::npos);
+  // A wall half a spacing off the soil's lattice would take no part: the run says so as it
+  // starts.
+  std::string off = column_case("[0, 0]", fine);
+  const std::string wall = "min: [-0.06, -0.06], max: [0, 1.06]";
+  off.replace(off.find(wall), wall.size(), "min: [-0.06, -0.05], max: [0, 1.05]");
+  try {
+    auto cs = build_from_text(off, "off.yaml");  // the first rates, when it starts
+    cs->sim.step();
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("wall 'left' is not on the lattice"), std::string::npos)
+        << e.what();
+  }
+}
