@@ -141,3 +141,52 @@ TEST(Richards, BadInputIsNamed) {
         << e.what();
   }
 }
+
+// The same in 3D: a hydrostatic column stays and a closed one stores its inflow.
+TEST(Richards, ThreeDimensionalColumn) {
+  const std::string text = R"(name: column3d
+particles: {dx: 0.02}
+gravity: [0, 0, -9.81]
+time: {end: 1.0e9, cfl: 0.25, scheme: verlet, dt_max: 1000}
+domain: {min: [-0.1, -0.1, -0.1], max: [0.2, 0.2, 0.4]}
+phases:
+  - {name: soil, model: soil, porosity: 0.3, grain_density: 2650, rigid: true,
+     law: {model: linear_elastic, young_modulus: 1.0e7, poisson_ratio: 0.3},
+     initial_stress: {model: none}, blocks: [{min: [0, 0, 0], max: [0.04, 0.04, 0.2]}]}
+couplings:
+  - {model: richards, between: [soil], retention: {model: gardner, alpha: 10},
+     hydraulic_conductivity: 1.0e-5, initial_pressure_head: [[0, -0.1], [1, -1.1]], INFLOW}
+walls:
+  - {name: x0, holds: [soil], slip: free_slip, block: {min: [-0.06, -0.06, -0.06], max: [0, 0.1, 0.26], normal: [1, 0, 0]}}
+  - {name: x1, holds: [soil], slip: free_slip, block: {min: [0.04, -0.06, -0.06], max: [0.1, 0.1, 0.26], normal: [-1, 0, 0]}}
+  - {name: y0, holds: [soil], slip: free_slip, block: {min: [0, -0.06, -0.06], max: [0.04, 0, 0.26], normal: [0, 1, 0]}}
+  - {name: y1, holds: [soil], slip: free_slip, block: {min: [0, 0.04, -0.06], max: [0.04, 0.1, 0.26], normal: [0, -1, 0]}}
+  - {name: base, holds: [soil], slip: free_slip, block: {min: [0, 0, -0.06], max: [0.04, 0.04, 0], normal: [0, 0, 1]}}
+)";
+  auto build = [&](const std::string& inflow) {
+    std::string t = text;
+    t.replace(t.find("INFLOW"), 6, inflow);
+    auto cs = build_case<3>(Config::load_string(t, "column3d.yaml"), builtin_registries<3>());
+    cs->sim.initialize();
+    return cs;
+  };
+  auto still = build("held: []");
+  for (int k = 0; k < 100; ++k) still->sim.step();
+  const auto& L = still->sim.world.layers[still->sim.world.layer_index("soil")];
+  const auto& psi = L.scalar("pressure_head");
+  for (std::size_t i = 0; i < L.size(); ++i) ASSERT_NEAR(psi[i], -0.1 - L.x[i][2], 1e-10);
+
+  auto wet = build("inflow: [{min: [-1, -1, 0.18], max: [1, 1, 1], flux: 1.0e-6}]");
+  auto& w = wet->sim.world;
+  const auto& S = w.layers[w.layer_index("soil")];
+  auto stored = [&] {
+    double v = 0.0;
+    for (std::size_t i = 0; i < S.size(); ++i)
+      v += S.scalar("water_content")[i] * S.m[i] / S.rho[i];
+    return v;
+  };
+  const double start = stored();
+  while (w.t < 3600.0) wet->sim.step();
+  const double in = 1.0e-6 * 0.04 * 0.04 * w.t;
+  EXPECT_NEAR(stored() - start, in, 1e-9 * in);
+}
