@@ -134,6 +134,16 @@ TEST(Restart, SeepageRunContinuesBitForBit) {
       "particles.dx=0.04", "seepage_mixture_flux");
 }
 
+// Unsaturated flow (the Richards coupling on a rigid soil) continues bit for bit: the water
+// content is the state; the pressure head and the wall images follow from it.
+TEST(Restart, RichardsRunContinuesBitForBit) {
+  expect_restart_bit_for_bit(
+      "infiltration_srivastava_yeh/infiltration_srivastava_yeh.yaml",
+      {"time.end=3000", "output.frame_interval=1000", "output.checkpoint_interval=1000",
+       "output.checkpoints_kept=10", "couplings.0.inflow.0.min=[-1, 0.99]"},
+      "particles.dx=0.01", "richards");
+}
+
 TEST(Restart, WrongCheckpointIsAClearError) {
   const std::string out = (fs::path(testing::TempDir()) / "geosph_restart_bad").string();
   fs::create_directories(out);

@@ -266,8 +266,8 @@ class RichardsCoupling final : public Component<D> {
         found = S.size();
       }
       if (found == S.size()) {
-        head[i] = NAN;
-        conductivity[i] = 0.0;
+        head[i] = 0.0;
+        conductivity[i] = -1.0;  // takes no part (a number: checkpoints compare bit for bit)
         continue;
       }
       conductivity[i] = soil_k[found];
@@ -326,10 +326,10 @@ class RichardsCoupling final : public Component<D> {
     void interact(double& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
                   const Pair<D>& pr) const {
       const ParticleSet<D>& o = *s.set;
-      const double hj = (*wall_head)[j];
-      if (std::isnan(hj)) return;
-      acc += o.m[j] / o.rho[j] * (r->conductivity[i] + (*wall_conductivity)[j]) *
-             (r->head[i] - hj) * pr.xij.dot(pr.grad_w) / (pr.r * pr.r + r->eta2);
+      const double kj = (*wall_conductivity)[j];
+      if (kj < 0.0) return;  // no soil particle at its image
+      acc += o.m[j] / o.rho[j] * (r->conductivity[i] + kj) * (r->head[i] - (*wall_head)[j]) *
+             pr.xij.dot(pr.grad_w) / (pr.r * pr.r + r->eta2);
     }
   };
 
