@@ -79,7 +79,7 @@ class StressWall final : public Component<D> {
       if (normal[i].dot(pr.xij) > 0.0) return;  // the soil behind a thin wall is not ours
       acc.w += pr.w;
       acc.sw += pr.w * soil_stress[j];
-      acc.rho += pr.w * s.set->rho[j];
+      if (friction >= 0.0) acc.rho += pr.w * s.set->rho[j];  // only friction needs it
       acc.rho_x += s.set->rho[j] * pr.w * pr.xij;
       if (slip_velocity) acc.v += pr.w * s.set->v[j];
     }
@@ -101,12 +101,11 @@ class StressWall final : public Component<D> {
         const Vec<D> shear = t - n.dot(t) * n, v_t = v - v.dot(n) * n;
         // Below the speed the limit traction would take from the soil beside the wall in one
         // step (over a kernel's depth), sliding would only turn it over: it sticks if it can.
-        const double creep = limit * dt_over_h / (acc.rho / acc.w);
-        if (v_t.norm() <= creep && shear.norm() <= limit) {
+        const double creep = limit * dt_over_h / (acc.rho / acc.w), speed = v_t.norm();
+        if (speed <= creep && shear.norm() <= limit) {
           (*slip_velocity)[i] = Vec<D>::Zero();  // stuck: the no-slip wall
           return;
         }
-        const double speed = v_t.norm();
         if (speed > 0.0)
           traction = v_t * (limit / speed);
         else if (shear.norm() > 0.0)

@@ -51,7 +51,8 @@ walls:
 
 // The block's mean velocity along the slope at each step to t_end; the slope of a least-squares
 // line through it after t_from (the settling on the wall averages out).
-double sliding_acceleration(Case<2>& cs, double t_from, double t_end) {
+template <int D>
+double sliding_acceleration(Case<D>& cs, double t_from, double t_end) {
   auto& w = cs.sim.world;
   const auto& L = w.layers[w.layer_index("soil")];
   double st = 0, sv = 0, stt = 0, stv = 0, n = 0;
@@ -172,18 +173,7 @@ walls:
 )";
   auto cs = build_case<3>(Config::load_string(text, "block3d.yaml"), builtin_registries<3>());
   cs->sim.initialize();
-  auto& w = cs->sim.world;
-  const auto& L = w.layers[w.layer_index("soil")];
-  double st = 0, sv = 0, stt = 0, stv = 0, n = 0;
-  while (w.t < 0.2) {
-    cs->sim.step();
-    if (w.t < 0.05) continue;
-    double v = 0.0;
-    for (std::size_t i = 0; i < L.size(); ++i) v += L.v[i][0];
-    v /= static_cast<double>(L.size());
-    st += w.t, sv += v, stt += w.t * w.t, stv += w.t * v, n += 1;
-  }
-  const double a = (n * stv - st * sv) / (n * stt - st * st);
+  const double a = sliding_acceleration(*cs, 0.05, 0.2);
   const double expected = kG * (std::sin(b) - std::cos(b) * std::tan(rad(kWallFriction)));
   std::printf("3D, beta 30 deg: %.4f m/s^2 (Coulomb %.4f)\n", a, expected);
   EXPECT_NEAR(a, expected, 0.02 * expected);

@@ -27,6 +27,7 @@
 #include "core/kernel.hpp"
 #include "core/pair_loop.hpp"
 #include "core/piecewise_linear.hpp"
+#include "core/vec.hpp"
 #include "core/world.hpp"
 
 namespace geosph {
@@ -40,18 +41,14 @@ struct HeadZone {
   Vec<D> min, max;
   double total_head = 0.0;     // H held, m (when not by pressure head)
   double pressure_head = NAN;  // psi held, m, where given
-  bool contains(const Vec<D>& x) const {
-    return (x.array() >= min.array()).all() && (x.array() <= max.array()).all();
-  }
+  bool contains(const Vec<D>& x) const { return inside_box<D>(x, min, max); }
 };
 
 template <int D>
 struct InflowZone {
   Vec<D> min, max;
   PiecewiseLinear flux{{{0.0, 0.0}}};  // m/s into the soil per unit area, against time
-  bool contains(const Vec<D>& x) const {
-    return (x.array() >= min.array()).all() && (x.array() <= max.array()).all();
-  }
+  bool contains(const Vec<D>& x) const { return inside_box<D>(x, min, max); }
 };
 
 struct RichardsParameters {
@@ -301,7 +298,6 @@ class RichardsCoupling final : public Component<D> {
 
   struct Rates {
     using Acc = double;
-    const ParticleSet<D>& soil;
     const std::vector<double>& head;
     const std::vector<double>& conductivity;
     std::vector<double>& rate;
@@ -363,8 +359,8 @@ class RichardsCoupling final : public Component<D> {
     }
     auto& rate = L.scalar(kWaterContentRate);
     const double h = kernel_h(w.kernel);
-    const Rates dest{L,       L.scalar(kTotalHead), L.scalar("hydraulic_conductivity"), rate,
-                     source_, 0.01 * h * h};
+    const Rates dest{L.scalar(kTotalHead), L.scalar("hydraulic_conductivity"), rate, source_,
+                     0.01 * h * h};
     SourcesOf<D, SoilPairs> soil{{{soil_, &L}, {&dest}}};
     SourcesOf<D, WallPairs> walls;
     for (std::size_t wl : walls_)

@@ -12,6 +12,7 @@
 #include "core/phase.hpp"
 #include "phases/couplings/coupling_model.hpp"
 #include "phases/couplings/richards.hpp"
+#include "phases/couplings/seepage_laws.hpp"
 
 namespace geosph {
 
@@ -32,7 +33,8 @@ std::unique_ptr<RichardsCoupling<D>> make_richards_coupling(const Config& c,
   p.saturated_conductivity = c.number("hydraulic_conductivity", Range::positive());
   p.specific_storage = c.number("specific_storage", 0.0, Range::non_negative());
   const double g = world.gravity.norm();
-  p.unit_weight = c.number("water_density", 1000.0, Range::positive()) * (g > 0.0 ? g : 9.81);
+  p.unit_weight =
+      c.number("water_density", 1000.0, Range::positive()) * (g > 0.0 ? g : kStandardGravity);
   const Config lc = c.child("retention");
   const std::string model = lc.string("model");
   if (!ctx.retention_laws.contains(model))
