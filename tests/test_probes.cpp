@@ -71,6 +71,28 @@ TEST(Probes, FieldMeanIsVolumeWeighted) {
   EXPECT_EQ(none.sample(w), 0.0);
 }
 
+// The integral sums f m / rho over the box and divides by the area it is given: a water content
+// of 0.3 over a 1 m x 0.2 m strip (m / rho = 1e-4 m^2 each) is 0.06 m^2, 0.06 m over 1 m.
+TEST(Probes, FieldIntegralIsTheVolumeSumOverAnArea) {
+  auto w = slid_block(45.0, 0.3);
+  auto& L = w.layers[0];
+  for (std::size_t i = 0; i < L.size(); ++i) {
+    L.scalar("plastic_strain")[i] = 0.3;
+    L.m[i] = 1e-4;
+  }
+  const Vec<2> inf = Vec<2>::Constant(std::numeric_limits<double>::infinity());
+  FieldIntegralProbe<2> strip("stored", 0, "plastic_strain", Vec<2>(-inf[0], 0.3),
+                              Vec<2>(inf[0], 0.5), 1.0);
+  // The slid material moved down 0.01 m: the rows whose particles sit in 0.3..0.5 now.
+  double expected = 0.0;
+  for (std::size_t i = 0; i < L.size(); ++i)
+    if (L.x[i][1] >= 0.3 && L.x[i][1] <= 0.5) expected += 0.3 * 1e-4;
+  EXPECT_NEAR(strip.sample(w), expected, 1e-12);
+  EXPECT_GT(expected, 0.05);
+  FieldIntegralProbe<2> per_area("stored", 0, "plastic_strain", -inf, inf, 0.5);
+  EXPECT_NEAR(per_area.sample(w), 0.3 * 1e-4 * 5000 / 0.5, 1e-9);
+}
+
 // Water losing head at a gradient of 0.5 downward (p = rho g (0.8 - 1.5 y)): the head over a
 // box is its volume-weighted mean, the same wherever the particles sit in it, and the gradient
 // between two boxes is the field's; no particle in the box reads NaN.

@@ -39,6 +39,18 @@ TEST(Results, MeanOverAWindowOfAProbeOrOfADifference) {
   EXPECT_TRUE(std::isnan(make("{name: e, model: mean, probe: upper, from: 2}")->evaluate(s)));
 }
 
+// The change of a probe since its first sample, at a time (interpolated) or at the end.
+TEST(Results, ChangeSinceTheStartAtATimeOrAtTheEnd) {
+  const ProbeSeries s = two_probes();
+  EXPECT_NEAR(make("{name: c, model: change, probe: upper}")->evaluate(s), 1.0, 1e-12);
+  EXPECT_NEAR(make("{name: c, model: change, probe: upper, at: 0.35, scale: 100}")->evaluate(s),
+              35.0, 1e-9);
+  EXPECT_NEAR(make("{name: c, model: change, probe: lower, at: 0.5}")->evaluate(s), 0.0, 1e-12);
+  // After the run's end there is nothing to read.
+  EXPECT_TRUE(std::isnan(make("{name: c, model: change, probe: upper, at: 2}")->evaluate(s)));
+  EXPECT_THROW(make("{name: c, model: change, probe: upper, at: -1}"), ConfigError);
+}
+
 TEST(Results, MeanRefusesWhatItCannotAverage) {
   for (const char* bad :
        {"{name: a, model: mean}", "{name: a, model: mean, probe: upper, of: [upper, lower]}",

@@ -63,6 +63,33 @@ TEST(Richards, HydrostaticColumnStays) {
   EXPECT_GT(w.t, 1000.0);  // steps of the diffusion limit, not of the soil's sound speed
 }
 
+// A Brooks-Corey soil stays saturated up to its air-entry head above the water table (the
+// capillary fringe): there the storage sets a negative pressure head, and the column at rest
+// stays at rest across the fringe's top, where the retention curve has its kink.
+TEST(Richards, CapillaryFringeOfAnAirEntrySoilStays) {
+  auto cs = build_from_text(
+      column_case("[0, -9.81]",
+                  "retention: {model: brooks_corey, air_entry_head: 0.3, lambda: 1}, "
+                  "hydraulic_conductivity: 1.0e-5, specific_storage: 0.01, "
+                  "initial_pressure_head: [[0, 0.1], [1, -0.9]]"),
+      "column.yaml");
+  auto& w = cs->sim.world;
+  for (int k = 0; k < 200; ++k) cs->sim.step();
+  const auto& L = w.layers[w.layer_index("soil")];
+  const auto& psi = L.scalar("pressure_head");
+  const auto& s = L.scalar("saturation");
+  int fringe = 0;
+  for (std::size_t i = 0; i < L.size(); ++i) {
+    ASSERT_NEAR(psi[i], 0.1 - L.x[i][1], 1e-9);
+    if (psi[i] < 0.0 && psi[i] > -0.3) {
+      ++fringe;
+      EXPECT_EQ(s[i], 1.0);
+    }
+  }
+  EXPECT_EQ(fringe, 2 * 15);  // 0.1 < z < 0.4: 15 rows of two
+  EXPECT_GT(w.t, 10.0);
+}
+
 TEST(Richards, ClosedColumnStoresWhatItsInflowLetsIn) {
   auto cs = build_from_text(
       column_case("[0, -9.81]",
@@ -123,6 +150,11 @@ TEST(Richards, BadInputIsNamed) {
                                 "retention: {model: clay}, hydraulic_conductivity: "
                                 "1.0e-3, initial_pressure_head: -0.5"))
                 .find("clay"),
+            std::string::npos);
+  EXPECT_NE(message(column_case("[0, 0]",
+                                "retention: {model: brooks_corey, air_entry_head: 0.2, lambda: 1}, "
+                                "hydraulic_conductivity: 1.0e-3, initial_pressure_head: -0.5"))
+                .find("give specific_storage > 0"),
             std::string::npos);
   EXPECT_NE(message(column_case("[0, 0]", fine + ", held: [{min: [0, 0], max: [1, 1]}]"))
                 .find("head (total, m) or pressure_head"),

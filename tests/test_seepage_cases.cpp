@@ -378,3 +378,35 @@ TEST(Infiltration, LinearColumnFollowsTheSeries) {
     EXPECT_LT(std::sqrt(num / den), 0.05) << "Tv " << tv;
   }
 }
+
+// Green-Ampt ponded infiltration (REFERENCES 5): the water the column takes in, F, within 5 % of
+// F - psi_f d_theta ln(1 + F / (psi_f d_theta)) = K t at 0.25, 0.5, 1 and 2 h, at dx = 1 cm (a
+// Brooks-Corey soil with Green and Ampt's K, psi_f and d_theta; -2.3 / -1.1 / -0.8 / -0.9 %
+// measured; a finite-difference solve of the same soil at 1 cm -2.3 / -1.2 / -1.0 / -1.1 %).
+TEST(Infiltration, GreenAmptPondedInfiltrationWithinFivePercent) {
+  const double k = 0.65, psi_f = 16.7, d_theta = 0.340;  // cm/h, cm, -
+  const auto green_ampt = [&](double hours) {
+    double f = k * hours + psi_f * d_theta;
+    for (int it = 0; it < 200; ++it)
+      f = k * hours + psi_f * d_theta * std::log1p(f / (psi_f * d_theta));
+    return f;
+  };
+  const std::vector<std::pair<double, double>> table{
+      {0.25, 1.469}, {0.5, 2.144}, {1.0, 3.166}, {2.0, 4.754}};  // h, cm (REFERENCES 5)
+  for (const auto& [hours, f] : table) ASSERT_NEAR(green_ampt(hours), f, 1e-3) << hours << " h";
+  const auto r = run_seepage_case("green_ampt/green_ampt.yaml",
+                                  {"particles.dx=0.01", "output.vtk=false", "output.hdf5=false"},
+                                  "green_ampt");
+  const auto& s = r.report.series;
+  const double start = s.of("stored_water").front();
+  for (const auto& [hours, f] : table) {
+    const double taken = 100.0 * (s.at("stored_water", 3600.0 * hours) - start);
+    std::printf("t %.2f h: F %.3f cm (Green-Ampt %.3f, %+.1f %%)\n", hours, taken, f,
+                100.0 * (taken / f - 1.0));
+    EXPECT_NEAR(taken / f, 1.0, 0.05) << hours << " h";
+  }
+  EXPECT_NEAR(r.results.at("infiltration_2h_cm"), 100.0 * (s.at("stored_water", 7200.0) - start),
+              1e-9);
+  // The base has not felt the front: the soil there keeps its initial suction.
+  EXPECT_NEAR(s.of("psi_base").back(), -0.446, 0.005);
+}

@@ -22,6 +22,8 @@ class RetentionLaw {
   virtual double suction_head(double effective_saturation) const = 0;
   virtual double relative_permeability(double effective_saturation) const = 0;
   virtual double bishop_chi(double effective_saturation) const { return effective_saturation; }
+  // The suction head up to which the soil stays saturated (0 unless the law has an air entry).
+  virtual double air_entry_head() const { return 0.0; }
   double residual_saturation() const { return residual_; }
   double saturation(double suction_head) const {
     return residual_ + (1.0 - residual_) * effective_saturation(suction_head);

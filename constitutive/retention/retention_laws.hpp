@@ -96,6 +96,7 @@ class BrooksCorey final : public RetentionLaw {
   double relative_permeability(double se) const override {
     return std::pow(std::clamp(se, kDriest, 1.0), (2.0 + 3.0 * lambda_) / lambda_);
   }
+  double air_entry_head() const override { return entry_; }
 
  private:
   double entry_, lambda_;

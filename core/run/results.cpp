@@ -142,6 +142,23 @@ class Maximum final : public Result {
   double from_;
 };
 
+// A probe's value at a time (the end where none is given) minus its first, times a scale (the
+// water a column has taken in: its stored water now against at the start).
+class ValueChange final : public Result {
+ public:
+  ValueChange(std::string n, std::string p, double at, double scale)
+      : Result(std::move(n)), p_(p), at_(at), scale_(scale) {}
+  double evaluate(const ProbeSeries& s) const override {
+    if (s.t.empty() || at_ > s.t.back() + 1e-9 * std::max(1.0, std::fabs(at_))) return NAN;
+    const double now = std::isnan(at_) ? s.of(p_).back() : s.at(p_, at_);
+    return scale_ * (now - s.of(p_).front());
+  }
+
+ private:
+  std::string p_;
+  double at_, scale_;
+};
+
 // Time mean of a probe, or of the difference of two, over from <= t <= to, times a scale (the
 // steady flux through a permeameter; the head lost between two piezometers over their distance).
 class TimeMean final : public Result {
@@ -233,6 +250,21 @@ void register_results(ResultRegistry& r) {
       },
       {ParamSpec::word("probe", "the probe"), {"from", "s", 0.0, 0.0, 1e300, "from this time"}},
       "max - min of a probe for t >= from");
+  r.add(
+      "change",
+      [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+        c.string("model");
+        auto n = c.string("name");
+        auto p = probe_name(c, "probe", probes);
+        const double at = c.has("at") ? c.number("at", geosph::Range::non_negative()) : NAN;
+        const double scale = c.number("scale", 1.0);
+        c.done();
+        return std::make_unique<ValueChange>(n, p, at, scale);
+      },
+      {ParamSpec::word("probe", "the probe"),
+       {"at", "s", NAN, 0.0, 1e300, "at this time", false, "the end"},
+       {"scale", "-", 1.0, -1e300, 1e300, "the change times this (100: m to cm)"}},
+      "value of a probe at a time minus its first value, times scale");
   r.add(
       "maximum",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {

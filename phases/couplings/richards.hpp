@@ -1,16 +1,17 @@
 // Unsaturated flow in a soil layer as a field on its own particles (mixed-form Richards, the
 // single-layer alternative to pore water as particles): each soil particle carries its volumetric
 // water content theta and the pressure head psi it sets through the retention law, theta =
-// n S(-psi) (+ S_s psi where saturated). With the total head H = psi + z (z the height against
-// gravity),
+// n S(-psi), or n + S_s (psi + h_e) where saturated (h_e a law's air-entry head). With the total
+// head H = psi + z (z the height against gravity),
 //   d theta_i / dt = sum_j V_j (K_i + K_j) (H_i - H_j) x_ij . grad W_ij / (r^2 + 0.01 h^2) + q_i,
 // K = k_sat k_r(S_e): the SPH divergence of K grad H (Brookshaw 1985, Cleary & Monaghan 1999,
 // with the arithmetic mean of K that Richards solvers take), conservative pair by pair. Walls
 // that hold the soil are impermeable: each wall particle takes the head and conductivity of the
 // soil particle at its mirror image in the wall's face (wall_heads), or the odd image of a
-// pressure head held on the face (a drained face). Held zones keep a head (the ground under a
-// water table); inflow zones take a flux per unit area (infiltration, rain). Explicit in time:
-// the step is at most h^2 C / (2 K) per particle, C = d theta / d psi.
+// pressure head held on the face (a drained face, a pond) with the face's conductivity. Held zones
+// keep a head (the ground under a water table); inflow zones take a flux per unit area
+// (infiltration, rain). Explicit in time: the step is at most h^2 C / (2 K) per particle, C = d
+// theta / d psi.
 #pragma once
 
 #include <algorithm>
@@ -116,6 +117,20 @@ class RichardsCoupling final : public Component<D> {
       st.from(soil, {"x", kTotalHead, "hydraulic_conductivity"});
       out.push_back(std::move(st));
     }
+    if (walls_.size() > 1) {
+      // After every wall's own images: a wall particle whose image lies in another wall (a
+      // corner, or a strip narrower than the kernel) takes that wall particle's values, the
+      // image of an image.
+      Stage<D> st{"wall total head at corners (an image in another wall)", soil, {}, {}, {}, {},
+                  [this](World<D>& world) { corner_heads(world); }};
+      for (std::size_t wl : walls_) {
+        const std::string wall = w.layers[wl].name();
+        st.from(wall, {"x", kTotalHead, "hydraulic_conductivity"});
+        for (const auto& f : fields_of(wall, {kTotalHead, "hydraulic_conductivity"}))
+          st.writes.push_back(f);
+      }
+      out.push_back(std::move(st));
+    }
     Stage<D> rate{"soil water content rate (Richards)",
                   soil,
                   {},
@@ -173,22 +188,31 @@ class RichardsCoupling final : public Component<D> {
   static double height(const World<D>& w, const Vec<D>& x) {
     return w.gravity.norm() > 0.0 ? elevation(w, x) : x[D - 1];
   }
+  // Saturated above the air-entry head -h_e (0 but for a law with an air entry), where the
+  // storage S_s sets the pressure head: theta = n + S_s (psi + h_e).
   double water_content(double psi) const {
-    if (psi > 0.0) return p_.porosity + p_.specific_storage * psi;
+    const double entry = law_->air_entry_head();
+    if (psi > -entry) return p_.porosity + p_.specific_storage * (psi + entry);
     return p_.porosity * law_->saturation(-psi);
   }
   double pressure_head(double theta) const {
     if (theta >= p_.porosity)
-      return p_.specific_storage > 0.0 ? (theta - p_.porosity) / p_.specific_storage : 0.0;
+      return p_.specific_storage > 0.0
+                 ? (theta - p_.porosity) / p_.specific_storage - law_->air_entry_head()
+                 : 0.0;
     const double sr = law_->residual_saturation();
     const double se = (theta / p_.porosity - sr) / (1.0 - sr);
     return -law_->suction_head(se);
   }
   // C = d theta / d psi.
   double capacity(double psi) const {
-    if (psi > 0.0) return p_.specific_storage;
+    if (psi > -law_->air_entry_head()) return p_.specific_storage;
     return p_.porosity * (1.0 - law_->residual_saturation()) * law_->saturation_slope(-psi) +
            p_.specific_storage;
+  }
+  double conductivity_at(double suction_head) const {
+    return p_.saturated_conductivity *
+           law_->relative_permeability(law_->effective_saturation(suction_head));
   }
   bool held(const Vec<D>& x) const {
     for (const auto& z : held_)
@@ -220,8 +244,7 @@ class RichardsCoupling final : public Component<D> {
     for (std::size_t i = 0; i < L.size(); ++i) {
       const double suction = -psi[i];
       s[i] = law_->saturation(suction);
-      k[i] = p_.saturated_conductivity *
-             law_->relative_permeability(law_->effective_saturation(suction));
+      k[i] = conductivity_at(suction);
       head[i] = psi[i] + elevation(w, L.x[i]);
       pore[i] = p_.unit_weight * psi[i];
     }
@@ -246,6 +269,11 @@ class RichardsCoupling final : public Component<D> {
     const auto& soil_k = S.scalar("hydraulic_conductivity");
     const double flux = wall_flux_.count(wall) ? wall_flux_.at(wall).at(w.t) : 0.0;
     const double face_pressure = wall_pressure_.count(wall) ? wall_pressure_.at(wall).at(w.t) : NAN;
+    // A held face passes water at the conductivity of its own pressure head (a pair takes the
+    // mean of the soil's and the face's, as a finite-difference cell beside a held boundary): a
+    // pond on dry soil enters at once, not at the pace of the dry soil's conductivity.
+    const double face_conductivity =
+        std::isnan(face_pressure) ? NAN : conductivity_at(-face_pressure);
     const double tolerance = 0.25 * w.dx * 0.25 * w.dx, off_lattice = 0.75 * w.dx * 0.75 * w.dx;
     const long n = static_cast<long>(W.size());
     long misplaced = 0;  // images between lattice points: the wall is off the soil's lattice
@@ -269,9 +297,10 @@ class RichardsCoupling final : public Component<D> {
       }
       conductivity[i] = soil_k[found];
       head[i] = soil_head[found];
-      if (!std::isnan(face_pressure))
+      if (!std::isnan(face_pressure)) {
         head[i] = 2.0 * (face_pressure + elevation(w, W.x[i] + behind[i] * normal[i])) - head[i];
-      else if (flux != 0.0 && conductivity[i] > 0.0)
+        conductivity[i] = face_conductivity;
+      } else if (flux != 0.0 && conductivity[i] > 0.0)
         head[i] += 2.0 * behind[i] * flux / conductivity[i];
     }
     if (misplaced > 0)
@@ -280,6 +309,42 @@ class RichardsCoupling final : public Component<D> {
           "' (" + std::to_string(misplaced) +
           " of its particles mirror to between soil particles): place its block whole spacings "
           "from the soil's, its face where the soil ends");
+  }
+  // A wall particle with no soil at its image, where the image lies in another wall: the values
+  // of the wall particle there (itself an image of the soil, or of the soil through a held
+  // face). Up to D passes, for the edges and corners of a box.
+  void corner_heads(World<D>& w) {
+    const double tolerance = 0.25 * w.dx * 0.25 * w.dx;
+    for (int pass = 0; pass < D; ++pass) {
+      bool changed = false;
+      for (std::size_t wl : walls_) {
+        auto& W = w.layers[wl];
+        const auto& behind = behind_[wl];
+        const auto& normal = W.vector("normal");
+        auto& head = W.scalar(kTotalHead);
+        auto& conductivity = W.scalar("hydraulic_conductivity");
+        for (std::size_t i = 0; i < W.size(); ++i) {
+          if (conductivity[i] >= 0.0 || behind[i] <= 0.0) continue;
+          const Vec<D> image = W.x[i] + 2.0 * behind[i] * normal[i];
+          for (std::size_t other : walls_) {
+            if (other == wl) continue;
+            const auto& O = w.layers[other];
+            const auto& other_k = O.scalar("hydraulic_conductivity");
+            double nearest = tolerance;
+            std::size_t found = O.size();
+            w.neighbours.visit(image, other, O.x, [&](std::uint32_t j, const Vec<D>&, double r2) {
+              if (r2 <= nearest && other_k[j] >= 0.0) nearest = r2, found = j;
+            });
+            if (found == O.size()) continue;
+            head[i] = O.scalar(kTotalHead)[found];
+            conductivity[i] = other_k[found];
+            changed = true;
+            break;
+          }
+        }
+      }
+      if (!changed) break;
+    }
   }
   // Each wall particle's distance behind its face: half a spacing past the particles furthest
   // along the normal, where the wall's particles share one normal (a block); else none.

@@ -45,6 +45,11 @@ std::unique_ptr<RichardsCoupling<D>> make_richards_coupling(const Config& c,
   } catch (const ConfigError& e) {
     throw ConfigError(std::string(e.what()) + " (retention model '" + model + "')");
   }
+  if (law->air_entry_head() > 0.0 && !(p.specific_storage > 0.0))
+    c.fail("specific_storage",
+           "retention model '" + model +
+               "' keeps the soil saturated up to its air-entry head, where only the storage sets "
+               "the pressure head: give specific_storage > 0 (1e-3 1/m is a soft soil's)");
   const PiecewiseLinear initial = piecewise_linear(c, "initial_pressure_head", "height");
   std::vector<HeadZone<D>> held;
   for (const auto& z : c.list("held")) {

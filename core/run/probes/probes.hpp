@@ -318,6 +318,36 @@ class FieldMeanProbe final : public Probe<D> {
   Vec<D> lo_, hi_;
 };
 
+// Volume integral of a scalar field over a box, sum of f m / rho, over an area where one is
+// given (the water stored in a soil column as a depth: its water content over the column's
+// cross-section).
+template <int D>
+class FieldIntegralProbe final : public Probe<D> {
+ public:
+  FieldIntegralProbe(std::string name, std::size_t layer, std::string field, Vec<D> lo, Vec<D> hi,
+                     double area)
+      : Probe<D>(std::move(name)),
+        layer_(layer),
+        field_(std::move(field)),
+        lo_(lo),
+        hi_(hi),
+        area_(area) {}
+  double sample(const World<D>& w) const override {
+    const auto& L = w.layers[layer_];
+    const auto& f = L.scalar(field_);
+    double sum = 0.0;
+    for (std::size_t i = 0; i < L.owned(); ++i)
+      if (inside_box<D>(L.x[i], lo_, hi_)) sum += L.m[i] / L.rho[i] * f[i];
+    return sum / area_;
+  }
+
+ private:
+  std::size_t layer_;
+  std::string field_;
+  Vec<D> lo_, hi_;
+  double area_;
+};
+
 // Volume-weighted mean of one component of a layer's stress tensor over a box (a soil's
 // effective stress: the vertical one on Terzaghi's prism beside a sheet pile), Pa, tension
 // positive.

@@ -264,6 +264,22 @@ void register_probes(ProbeRegistry<D>& r) {
       field_in_box_params("pore_pressure"),
       "volume-weighted mean (m / rho) of a scalar field over a layer or a box of it");
   r.add(
+      "field_integral",
+      [](const Config& c, const World<D>& w) -> Ptr {
+        const FieldInBox<D> f = field_in_box(c, w);
+        const double area = c.number("per_area", 1.0, Range::positive());
+        return std::make_unique<FieldIntegralProbe<D>>(c.string("name"), f.layer, f.field, f.lo,
+                                                       f.hi, area);
+      },
+      [] {
+        auto params = field_in_box_params("water_content");
+        params.push_back({"per_area", "m^(D-1)", 1.0, 0.0, 1e300,
+                          "divide by this area (a column's cross-section: a depth)", true});
+        return params;
+      }(),
+      "volume integral (sum of f m / rho) of a scalar field over a layer or a box of it, per "
+      "area where one is given (the water stored in a column, as a depth)");
+  r.add(
       "stress_mean",
       [](const Config& c, const World<D>& w) -> Ptr {
         const auto layer = probe_layer(c, w);
