@@ -33,6 +33,13 @@ class SolidLayer {
   virtual double grain_density() const = 0;
   // The density of the fluid in its pores, which buoys its initial effective stress.
   virtual void set_pore_fluid_density(double rho) = 0;
+  // A fixed skeleton: it neither moves nor changes its stress (flow through it only).
+  virtual bool rigid() const = 0;
+  // Its total stress is its (effective) stress minus this scalar field times I, on its own
+  // particles and on its walls' (Bishop's mean pore pressure of an unsaturated coupling): the
+  // pair terms of its momentum take the total, so that the total stress vanishes at a free
+  // surface (its artificial stress stays that of its own stress).
+  virtual void set_pore_pressure_field(const std::string& field) = 0;
 };
 
 }  // namespace geosph

@@ -222,3 +222,109 @@ walls:
   const double in = 1.0e-6 * 0.04 * 0.04 * w.t;
   EXPECT_NEAR(stored() - start, in, 1e-9 * in);
 }
+
+// A deforming column with a water table at z = 0.4 m (hydrostatic: psi = 0.4 - z, saturated
+// below, a van Genuchten suction above) settles under a light damping to the vertical
+// equilibrium of Bishop's effective stress: sigma'_v = sigma_v + p_bar, sigma_v the weight of the
+// dry soil and of the water in its pores above, p_bar = chi p_w (chi = S_e). Near the top the
+// suction outweighs the overburden (p_bar = -3.5 kPa at z = 1 m against 2 kPa of weight 0.1 m
+// down): without the pore-pressure term, or with it in difference form (which leaves a uniform
+// p_bar without force), the skeleton there would carry no compression from it.
+TEST(Richards, DeformingColumnCarriesBishopsEffectiveStress) {
+  const std::string text = R"(name: bishop
+particles: {dx: 0.02}
+gravity: [0, -9.81]
+time: {end: 1.0, cfl: 0.2}
+domain: {min: [-0.1, -0.1], max: [0.2, 1.2]}
+phases:
+  - {name: soil, model: soil, porosity: 0.4, grain_density: 2650,
+     law: {model: linear_elastic, young_modulus: 1.0e7, poisson_ratio: 0.3},
+     viscosity: {alpha: 0.1, beta: 0}, damping: {coefficient: 0.05, until: 1.0},
+     initial_stress: {model: k0}, blocks: [{min: [0, 0], max: [0.04, 1.0]}]}
+couplings:
+  - {model: richards, between: [soil], retention: {model: van_genuchten, alpha: 3.6, n: 1.56},
+     hydraulic_conductivity: 1.0e-9, specific_storage: 1.0e-4,
+     initial_pressure_head: [[0, 0.4], [1, -0.6]]}
+walls:
+  - {name: left, holds: [soil], slip: free_slip, block: {min: [-0.06, -0.06], max: [0, 1.1], normal: [1, 0]}}
+  - {name: right, holds: [soil], slip: free_slip, block: {min: [0.04, -0.06], max: [0.1, 1.1], normal: [-1, 0]}}
+  - {name: base, holds: [soil], slip: no_slip, block: {min: [0, -0.06], max: [0.04, 0], normal: [0, 1]}}
+)";
+  auto cs = build_from_text(text, "bishop.yaml");
+  auto& w = cs->sim.world;
+  while (w.t < 0.6) cs->sim.step();
+  const auto& L = w.layers[w.layer_index("soil")];
+  const auto& theta = L.scalar("water_content");
+  const auto& psi = L.scalar("pressure_head");
+  const auto& p_bar = L.scalar("mean_pore_pressure");
+  const auto& stress = L.tensor("stress");
+  const double g = 9.81, dx = 0.02, rho_dry = 0.6 * 2650.0, gamma_w = 1000.0 * g;
+  // Bishop's p_bar from the retention law, written out here.
+  for (std::size_t i = 0; i < L.size(); ++i) {
+    const double s_e =
+        psi[i] >= 0.0 ? 1.0 : std::pow(1.0 + std::pow(-3.6 * psi[i], 1.56), -(1.0 - 1.0 / 1.56));
+    ASSERT_NEAR(p_bar[i], s_e * gamma_w * psi[i], 1e-9 * gamma_w);
+  }
+  // The weight above each particle, from the particles above it in its column.
+  double num = 0.0, den = 0.0, near_top = 0.0;
+  int counted = 0;
+  for (std::size_t i = 0; i < L.size(); ++i) {
+    double weight = 0.5 * (rho_dry + 1000.0 * theta[i]) * g * dx;
+    for (std::size_t j = 0; j < L.size(); ++j)
+      if (std::fabs(L.x[j][0] - L.x[i][0]) < 0.5 * dx && L.x[j][1] > L.x[i][1] + 0.5 * dx)
+        weight += (rho_dry + 1000.0 * theta[j]) * g * dx;
+    const double expected = -weight + p_bar[i];
+    const double got = stress[i](1, 1);
+    if (L.x[i][1] < 0.9) {  // below the top five rows (the free surface's truncated kernels)
+      num += (got - expected) * (got - expected);
+      den += expected * expected;
+    }
+    if (L.x[i][1] > 0.9 && L.x[i][1] < 0.94) near_top += got / expected, ++counted;
+  }
+  const double l2 = std::sqrt(num / den);
+  std::printf("sigma'_v L2 %.4f below z = 0.9 m; near the top (z = 0.91, 0.93) %.3f of Bishop's\n",
+              l2, near_top / counted);
+  EXPECT_LT(l2, 0.05);
+  EXPECT_NEAR(near_top / counted, 1.0, 0.2);
+  EXPECT_GT(w.t, 0.5);
+}
+
+// A free block under a uniform suction (no gravity, no walls) is pressed together by it, as
+// Bishop's stress says: the total stress sigma' - p_bar I vanishes, so sigma' = p_bar I
+// (-3.48 kPa at psi = -0.6 m), and the block comes to rest.
+TEST(Richards, FreeBlockUnderSuctionIsPressedIsotropically) {
+  const std::string text = R"(name: block
+particles: {dx: 0.02}
+gravity: [0, 0]
+time: {end: 1.0, cfl: 0.2}
+domain: {min: [-0.2, -0.2], max: [0.5, 0.5]}
+phases:
+  - {name: soil, model: soil, porosity: 0.4, grain_density: 2650,
+     law: {model: linear_elastic, young_modulus: 1.0e7, poisson_ratio: 0.3},
+     viscosity: {alpha: 0.1, beta: 0}, damping: {coefficient: 0.05, until: 1.0},
+     initial_stress: {model: none}, blocks: [{min: [0, 0], max: [0.3, 0.3]}]}
+couplings:
+  - {model: richards, between: [soil], retention: {model: van_genuchten, alpha: 3.6, n: 1.56},
+     hydraulic_conductivity: 1.0e-9, specific_storage: 1.0e-4, initial_pressure_head: -0.6}
+)";
+  auto cs = build_from_text(text, "block.yaml");
+  auto& w = cs->sim.world;
+  while (w.t < 0.25) cs->sim.step();
+  const auto& L = w.layers[w.layer_index("soil")];
+  const auto& stress = L.tensor("stress");
+  const double p_bar = L.scalar("mean_pore_pressure")[0];
+  const double s_e = std::pow(1.0 + std::pow(3.6 * 0.6, 1.56), -(1.0 - 1.0 / 1.56));
+  EXPECT_NEAR(p_bar, -s_e * 9810.0 * 0.6, 1e-6);
+  double xx = 0.0, yy = 0.0, speed = 0.0;
+  int inner = 0;
+  for (std::size_t i = 0; i < L.size(); ++i) {
+    speed = std::max(speed, L.v[i].norm());
+    if ((L.x[i] - Vec<2>(0.15, 0.15)).cwiseAbs().maxCoeff() > 0.07) continue;
+    xx += stress[i](0, 0), yy += stress[i](1, 1), ++inner;
+  }
+  std::printf("sigma'_xx %.1f, sigma'_yy %.1f Pa against p_bar %.1f; fastest %.1e m/s\n",
+              xx / inner, yy / inner, p_bar, speed);
+  EXPECT_NEAR(xx / inner / p_bar, 1.0, 0.02);
+  EXPECT_NEAR(yy / inner / p_bar, 1.0, 0.02);
+  EXPECT_LT(speed, 1e-4);
+}

@@ -35,7 +35,7 @@ namespace geosph {
 
 inline const std::string kPressureHead = "pressure_head", kWaterContent = "water_content",
                          kWaterContentRate = "water_content_rate", kSaturation = "saturation",
-                         kTotalHead = "total_head";
+                         kTotalHead = "total_head", kMeanPorePressure = "mean_pore_pressure";
 
 template <int D>
 struct HeadZone {
@@ -57,6 +57,8 @@ struct RichardsParameters {
   double saturated_conductivity = 1e-5;  // k_sat, m/s
   double specific_storage = 0.0;         // S_s, 1/m, where psi > 0
   double unit_weight = 9810.0;           // gamma_w, Pa per metre of head, for the pore pressure
+  double water_density = 1000.0;         // rho_w, kg/m^3, the pore water's weight on the soil
+  bool rigid_soil = true;  // a deforming soil takes Bishop's pore pressure and the water's weight
 };
 
 template <int D>
@@ -80,12 +82,14 @@ class RichardsCoupling final : public Component<D> {
   std::string name() const override { return "richards"; }
 
   void declare_fields(ParticleSet<D>& soil, std::vector<ParticleSet<D>*> walls) const {
-    for (const auto& f : {kPressureHead, kWaterContent, kWaterContentRate, kSaturation, kTotalHead,
-                          std::string("pore_pressure"), std::string("hydraulic_conductivity")})
+    for (const auto& f :
+         {kPressureHead, kWaterContent, kWaterContentRate, kSaturation, kTotalHead,
+          kMeanPorePressure, std::string("pore_pressure"), std::string("hydraulic_conductivity")})
       soil.add_scalar(f);
     for (auto* w : walls) {
       w->add_scalar(kTotalHead);
       w->add_scalar("hydraulic_conductivity");
+      if (!p_.rigid_soil) w->add_scalar(kMeanPorePressure);
     }
   }
 
@@ -130,6 +134,29 @@ class RichardsCoupling final : public Component<D> {
           st.writes.push_back(f);
       }
       out.push_back(std::move(st));
+    }
+    if (!p_.rigid_soil) {
+      // The soil's total stress takes p_bar off its stress (SolidLayer::set_pore_pressure_field),
+      // its walls' p_bar from here; the water in its pores weighs on it.
+      for (std::size_t wl : walls_) {
+        const std::string wall = w.layers[wl].name();
+        Stage<D> st{"wall mean pore pressure (Bishop)",
+                    wall,
+                    {},
+                    {},
+                    fields_of(wall, {"x", "normal", kTotalHead, "hydraulic_conductivity"}),
+                    fields_of(wall, {kMeanPorePressure}),
+                    [this, wl](World<D>& world) { wall_pore_pressure(world, wl); }};
+        st.from(soil, {"x", kMeanPorePressure});
+        out.push_back(std::move(st));
+      }
+      out.push_back({"soil: the pore water's weight (Richards)",
+                     soil,
+                     {},
+                     {},
+                     fields_of(soil, {"rho", kWaterContent}),
+                     fields_of(soil, {"a"}),
+                     [this](World<D>& world) { water_weight(world); }});
     }
     Stage<D> rate{"soil water content rate (Richards)",
                   soil,
@@ -240,6 +267,7 @@ class RichardsCoupling final : public Component<D> {
     auto& s = L.scalar(kSaturation);
     auto& head = L.scalar(kTotalHead);
     auto& pore = L.scalar("pore_pressure");
+    auto& mean_pore = L.scalar(kMeanPorePressure);
     auto& k = L.scalar("hydraulic_conductivity");
     for (std::size_t i = 0; i < L.size(); ++i) {
       const double suction = -psi[i];
@@ -247,6 +275,7 @@ class RichardsCoupling final : public Component<D> {
       k[i] = conductivity_at(suction);
       head[i] = psi[i] + elevation(w, L.x[i]);
       pore[i] = p_.unit_weight * psi[i];
+      mean_pore[i] = mean_pore_pressure(psi[i]);
     }
   }
 
@@ -359,6 +388,54 @@ class RichardsCoupling final : public Component<D> {
     face += 0.5 * dx;
     for (std::size_t i = 0; i < W.size(); ++i) out[i] = face - n[0].dot(W.x[i]);
     return out;
+  }
+
+  // Bishop's mean pore pressure chi p_w + (1 - chi) p_a with the air at p_a = 0; chi = 1 where
+  // saturated.
+  double mean_pore_pressure(double psi) const {
+    if (psi >= 0.0) return p_.unit_weight * psi;
+    const double se = law_->effective_saturation(-psi);
+    return law_->bishop_chi(se) * p_.unit_weight * psi;
+  }
+
+  // A wall particle's p_bar: that of its own pressure head, its total head less its elevation
+  // (the hydrostatic pressure continues into a base), or where it has no soil image (a wall
+  // above the ground) the Shepard mean of the soil's beside it, as the stress wall takes the
+  // soil's stress: the two then make no total stress there.
+  void wall_pore_pressure(World<D>& w, std::size_t wall) {
+    auto& W = w.layers[wall];
+    const auto& L = w.layers[soil_];
+    const auto& head = W.scalar(kTotalHead);
+    const auto& k = W.scalar("hydraulic_conductivity");
+    const auto& normal = W.vector("normal");
+    const auto& soil_pore = L.scalar(kMeanPorePressure);
+    auto& pore = W.scalar(kMeanPorePressure);
+    const long n = static_cast<long>(W.size());
+#pragma omp parallel for schedule(static)
+    for (long ii = 0; ii < n; ++ii) {
+      const auto i = static_cast<std::size_t>(ii);
+      if (k[i] >= 0.0) {
+        pore[i] = mean_pore_pressure(head[i] - elevation(w, W.x[i]));
+        continue;
+      }
+      double sum = 0.0, weight = 0.0;
+      w.neighbours.visit(W.x[i], soil_, L.x, [&](std::uint32_t j, const Vec<D>& xij, double r2) {
+        if (normal[i].dot(xij) > 0.0) return;  // the soil behind a thin wall is not ours
+        const double wk = kernel_w<D>(w.kernel, std::sqrt(r2));
+        sum += wk * soil_pore[j];
+        weight += wk;
+      });
+      pore[i] = weight > 0.0 ? sum / weight : 0.0;
+    }
+  }
+
+  // The weight of the water in a soil particle's pores, theta rho_w g per unit volume, on its
+  // dry mass (the soil's inertia stays its dry mass).
+  void water_weight(World<D>& w) {
+    auto& L = w.layers[soil_];
+    const auto& theta = L.scalar(kWaterContent);
+    const Vec<D> weight = p_.water_density * w.gravity;
+    for (std::size_t i = 0; i < L.owned(); ++i) L.a[i] += theta[i] * weight / L.rho[i];
   }
 
   struct Rates {

@@ -33,8 +33,10 @@ std::unique_ptr<RichardsCoupling<D>> make_richards_coupling(const Config& c,
   p.saturated_conductivity = c.number("hydraulic_conductivity", Range::positive());
   p.specific_storage = c.number("specific_storage", 0.0, Range::non_negative());
   const double g = world.gravity.norm();
-  p.unit_weight =
-      c.number("water_density", 1000.0, Range::positive()) * (g > 0.0 ? g : kStandardGravity);
+  p.water_density = c.number("water_density", 1000.0, Range::positive());
+  p.unit_weight = p.water_density * (g > 0.0 ? g : kStandardGravity);
+  p.rigid_soil = soil->solid()->rigid();
+  if (!p.rigid_soil) soil->solid()->set_pore_pressure_field(kMeanPorePressure);
   const Config lc = c.child("retention");
   const std::string model = lc.string("model");
   if (!ctx.retention_laws.contains(model))

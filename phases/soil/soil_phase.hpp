@@ -94,6 +94,8 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   SolidLayer* solid() override { return this; }
   double wall_density() const override { return setup_.density; }
   double grain_density() const override { return setup_.grain_density; }
+  bool rigid() const override { return p_.rigid; }
+  void set_pore_pressure_field(const std::string& field) override { pore_field_ = field; }
   void set_pore_fluid_density(double rho) override { setup_.pore_fluid_density = rho; }
 
   // At the block's velocity and the dry bulk (or partial) density; geostatic when asked:
@@ -146,10 +148,14 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
                          fields_of(me, {"stress", "artificial_stress"}),
                          fields_of(me, {"a", "drho", "velocity_gradient"}),
                          [this](World<D>& world) { rates(world); }};
-    rates_stage.from(me, {"x", "v", "m", "rho", "stress", "artificial_stress"});
+    std::vector<std::string> at_soil{"x", "v", "m", "rho", "stress", "artificial_stress"};
+    if (!pore_field_.empty()) at_soil.push_back(pore_field_);
+    rates_stage.from(me, at_soil);
     for (const auto& wall : walls_) {
       std::vector<std::string> at_wall{"x", "v", "m", "rho", "stress"};
       if (wall.contact.slip != WallContact::Slip::no_slip) at_wall.push_back(kSlipVelocity);
+      if (!pore_field_.empty() && w.layers[wall.layer].has_scalar(pore_field_))
+        at_wall.push_back(pore_field_);
       rates_stage.from(w.layers[wall.layer].name(), at_wall);
     }
     out.push_back(std::move(rates_stage));
@@ -413,6 +419,7 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   SoilSetup setup_;
   std::vector<std::string> state_names_;
   std::vector<Wall> walls_;
+  std::string pore_field_;  // the total stress is the stress minus it (set by a coupling)
   // Scratch of one rate evaluation, reused: the velocity gradient (rates -> stress rates), the
   // artificial stress (pressure -> rates), one law batch per thread.
   std::vector<MatD> velocity_gradient_, artificial_stress_;
@@ -441,6 +448,7 @@ struct SoilRates {
   const std::vector<MatD>* art;  // null when artificial stress is off
   const std::uint8_t* tensile;   // where art is not zero: the pair term (a pow) only there
   const SoilParameters& prm;
+  const std::vector<double>* pore;  // p_bar, subtracted from the stress; null when none
   Vec<D> gravity;
   double h, c, w_dx, damping;  // damping: xi sqrt(E / (rho h^2)), 0 when off
   SoilPairForces<D>* forces;   // per particle, for the energy record
@@ -467,20 +475,26 @@ struct SoilPairs {
   const SoilRates<D>* r;
   const std::vector<Mat3>* stress;                     // the source's stress
   const std::vector<Vec<D>>* slip_velocity = nullptr;  // a mirror wall's; else null
+  const std::vector<double>* pore = nullptr;           // the source's p_bar, where it has one
 
   void interact(typename SoilRates<D>::Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
                 const Pair<D>& pr) const {
     const ParticleSet<D>& self = r->self;
     const ParticleSet<D>& o = *s.set;
-    const MatD stress_j = (*stress)[j].template topLeftCorner<D, D>();
+    MatD stress_j = (*stress)[j].template topLeftCorner<D, D>();
+    MatD stress_i = r->sigma[i].template topLeftCorner<D, D>();
+    if (r->pore) {  // the total stresses; a wall without p_bar takes the soil particle's
+      const double pore_i = (*r->pore)[i], pore_j = pore ? (*pore)[j] : pore_i;
+      stress_i.diagonal().array() -= pore_i;
+      stress_j.diagonal().array() -= pore_j;
+    }
     Vec<D> vj = o.v[j];
     if constexpr (Kind == SoilSource::mirror_wall) vj = (*slip_velocity)[j];
     const double rho_i = self.rho[i], rho_j = o.rho[j], mj = o.m[j];
     const Vec<D> vij = self.v[i] - vj;
     acc.grad_v -= (mj / rho_j) * vij * pr.grad_w.transpose();  // sum V_j (v_j - v_i) (x) grad W
     acc.drho += mj * vij.dot(pr.grad_w);
-    MatD stress_term =
-        r->sigma[i].template topLeftCorner<D, D>() / (rho_i * rho_i) + stress_j / (rho_j * rho_j);
+    MatD stress_term = stress_i / (rho_i * rho_i) + stress_j / (rho_j * rho_j);
     const double vx = vij.dot(pr.xij);
     double viscous = 0.0;
     if (vx < 0.0) {
@@ -527,6 +541,7 @@ void SoilPhase<D>::rates(World<D>& w) {
                           p_.artificial_stress > 0.0 ? &artificial_stress_ : nullptr,
                           tensile_.data(),
                           p_,
+                          pore_field_.empty() ? nullptr : &L.scalar(pore_field_),
                           w.gravity,
                           h,
                           c,
@@ -536,16 +551,19 @@ void SoilPhase<D>::rates(World<D>& w) {
   using Soil = SoilPairs<D, SoilSource::soil>;
   using NoSlip = SoilPairs<D, SoilSource::no_slip_wall>;
   using Mirror = SoilPairs<D, SoilSource::mirror_wall>;
-  SourcesOf<D, Soil> soil{{{layer_, &L}, {&dest, &L.tensor("stress")}}};
+  const std::vector<double>* pore = pore_field_.empty() ? nullptr : &L.scalar(pore_field_);
+  SourcesOf<D, Soil> soil{{{layer_, &L}, {&dest, &L.tensor("stress"), nullptr, pore}}};
   // In the case's order: it orders the sums.
   SourcesOf<D, std::variant<NoSlip, Mirror>> walls;
   for (const auto& wall : walls_) {
     auto& W = w.layers[wall.layer];
+    const std::vector<double>* wall_pore =
+        pore && W.has_scalar(pore_field_) ? &W.scalar(pore_field_) : nullptr;
     if (wall.contact.slip == WallContact::Slip::no_slip)
-      walls.push_back({{wall.layer, &W}, NoSlip{&dest, &W.tensor("stress")}});
+      walls.push_back({{wall.layer, &W}, NoSlip{&dest, &W.tensor("stress"), nullptr, wall_pore}});
     else
-      walls.push_back(
-          {{wall.layer, &W}, Mirror{&dest, &W.tensor("stress"), &W.vector(kSlipVelocity)}});
+      walls.push_back({{wall.layer, &W},
+                       Mirror{&dest, &W.tensor("stress"), &W.vector(kSlipVelocity), wall_pore}});
   }
   gather<D>(w.neighbours, layer_, L, w.kernel, dest, soil, walls);
 }
