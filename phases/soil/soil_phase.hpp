@@ -58,6 +58,9 @@ struct SoilPairForces {
 };
 
 template <int D>
+struct SoilRates;
+
+template <int D>
 class SoilPhase final : public Phase<D>, public SolidLayer {
  public:
   using MatD = Eigen::Matrix<double, D, D>;
@@ -185,6 +188,8 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   }
 
   void rates(World<D>& w);
+  template <bool WithPore>
+  void gather_soil(World<D>& w, const SoilRates<D>& dest);
 
   // The stress rate from the law (Jaumann), and the rates of its state variables, at the
   // velocity gradient of this evaluation.
@@ -469,7 +474,9 @@ struct SoilRates {
 // work on the sliding soil and grew a zero-stress column into a blow-up).
 enum class SoilSource { soil, no_slip_wall, mirror_wall };
 
-template <int D, SoilSource Kind>
+// WithPore: the total stress, the stress less a coupling's p_bar (a type of its own, so that a
+// dry soil's pair loop carries none of it).
+template <int D, SoilSource Kind, bool WithPore>
 struct SoilPairs {
   using MatD = Eigen::Matrix<double, D, D>;
   const SoilRates<D>* r;
@@ -481,20 +488,21 @@ struct SoilPairs {
                 const Pair<D>& pr) const {
     const ParticleSet<D>& self = r->self;
     const ParticleSet<D>& o = *s.set;
-    MatD stress_j = (*stress)[j].template topLeftCorner<D, D>();
-    MatD stress_i = r->sigma[i].template topLeftCorner<D, D>();
-    if (r->pore) {  // the total stresses; a wall without p_bar takes the soil particle's
-      const double pore_i = (*r->pore)[i], pore_j = pore ? (*pore)[j] : pore_i;
-      stress_i.diagonal().array() -= pore_i;
-      stress_j.diagonal().array() -= pore_j;
-    }
+    const MatD stress_j = (*stress)[j].template topLeftCorner<D, D>();
     Vec<D> vj = o.v[j];
     if constexpr (Kind == SoilSource::mirror_wall) vj = (*slip_velocity)[j];
     const double rho_i = self.rho[i], rho_j = o.rho[j], mj = o.m[j];
     const Vec<D> vij = self.v[i] - vj;
     acc.grad_v -= (mj / rho_j) * vij * pr.grad_w.transpose();  // sum V_j (v_j - v_i) (x) grad W
     acc.drho += mj * vij.dot(pr.grad_w);
-    MatD stress_term = stress_i / (rho_i * rho_i) + stress_j / (rho_j * rho_j);
+    MatD stress_term =
+        r->sigma[i].template topLeftCorner<D, D>() / (rho_i * rho_i) + stress_j / (rho_j * rho_j);
+    double pore_j_term = 0.0;  // p_bar_j / rho_j^2 where the total stress is asked for
+    if constexpr (WithPore) {  // a wall without p_bar takes the soil particle's
+      const double pore_i = (*r->pore)[i], pore_j = pore ? (*pore)[j] : pore_i;
+      pore_j_term = pore_j / (rho_j * rho_j);
+      stress_term -= MatD::Identity() * (pore_i / (rho_i * rho_i) + pore_j_term);
+    }
     const double vx = vij.dot(pr.xij);
     double viscous = 0.0;
     if (vx < 0.0) {
@@ -511,7 +519,8 @@ struct SoilPairs {
         acc.a_artificial += mj * art * pr.grad_w;
       }
     } else {
-      acc.a_wall += mj * (stress_j / (rho_j * rho_j) - MatD::Identity() * viscous) * pr.grad_w;
+      acc.a_wall += mj * (stress_j / (rho_j * rho_j) - MatD::Identity() * (viscous + pore_j_term)) *
+                    pr.grad_w;
     }
     acc.a += mj * stress_term * pr.grad_w;
   }
@@ -548,10 +557,20 @@ void SoilPhase<D>::rates(World<D>& w) {
                           kernel_w<D>(w.kernel, w.dx),
                           damping,
                           forces_.data()};
-  using Soil = SoilPairs<D, SoilSource::soil>;
-  using NoSlip = SoilPairs<D, SoilSource::no_slip_wall>;
-  using Mirror = SoilPairs<D, SoilSource::mirror_wall>;
-  const std::vector<double>* pore = pore_field_.empty() ? nullptr : &L.scalar(pore_field_);
+  if (pore_field_.empty())
+    gather_soil<false>(w, dest);
+  else
+    gather_soil<true>(w, dest);
+}
+
+template <int D>
+template <bool WithPore>
+void SoilPhase<D>::gather_soil(World<D>& w, const SoilRates<D>& dest) {
+  auto& L = w.layers[layer_];
+  using Soil = SoilPairs<D, SoilSource::soil, WithPore>;
+  using NoSlip = SoilPairs<D, SoilSource::no_slip_wall, WithPore>;
+  using Mirror = SoilPairs<D, SoilSource::mirror_wall, WithPore>;
+  const std::vector<double>* pore = WithPore ? &L.scalar(pore_field_) : nullptr;
   SourcesOf<D, Soil> soil{{{layer_, &L}, {&dest, &L.tensor("stress"), nullptr, pore}}};
   // In the case's order: it orders the sums.
   SourcesOf<D, std::variant<NoSlip, Mirror>> walls;
