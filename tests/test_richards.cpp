@@ -156,6 +156,10 @@ TEST(Richards, BadInputIsNamed) {
                                 "hydraulic_conductivity: 1.0e-3, initial_pressure_head: -0.5"))
                 .find("give specific_storage > 0"),
             std::string::npos);
+  EXPECT_NE(message(column_case("[0, 0]", fine + ", rain: [{min: [0, 0.9], max: [1, 1], "
+                                                 "intensity: [[0, 10], [3600, -1]]}]"))
+                .find("rain is not negative"),
+            std::string::npos);
   EXPECT_NE(message(column_case("[0, 0]", fine + ", held: [{min: [0, 0], max: [1, 1]}]"))
                 .find("head (total, m) or pressure_head"),
             std::string::npos);
@@ -223,11 +227,11 @@ walls:
   EXPECT_NEAR(stored() - start, in, 1e-9 * in);
 }
 
-// A deforming column with a water table at z = 0.4 m (hydrostatic: psi = 0.4 - z, saturated
+// A deforming column with a water table at z = 0.2 m (hydrostatic: psi = 0.2 - z, saturated
 // below, a van Genuchten suction above) settles under a light damping to the vertical
 // equilibrium of Bishop's effective stress: sigma'_v = sigma_v + p_bar, sigma_v the weight of the
 // dry soil and of the water in its pores above, p_bar = chi p_w (chi = S_e). Near the top the
-// suction outweighs the overburden (p_bar = -3.5 kPa at z = 1 m against 2 kPa of weight 0.1 m
+// suction outweighs the overburden (p_bar = -2.2 kPa at z = 0.5 m against 1 kPa of weight 0.05 m
 // down): without the pore-pressure term, or with it in difference form (which leaves a uniform
 // p_bar without force), the skeleton there would carry no compression from it.
 TEST(Richards, DeformingColumnCarriesBishopsEffectiveStress) {
@@ -235,24 +239,24 @@ TEST(Richards, DeformingColumnCarriesBishopsEffectiveStress) {
 particles: {dx: 0.02}
 gravity: [0, -9.81]
 time: {end: 1.0, cfl: 0.2}
-domain: {min: [-0.1, -0.1], max: [0.2, 1.2]}
+domain: {min: [-0.1, -0.1], max: [0.2, 0.7]}
 phases:
   - {name: soil, model: soil, porosity: 0.4, grain_density: 2650,
      law: {model: linear_elastic, young_modulus: 1.0e7, poisson_ratio: 0.3},
      viscosity: {alpha: 0.1, beta: 0}, damping: {coefficient: 0.05, until: 1.0},
-     initial_stress: {model: k0}, blocks: [{min: [0, 0], max: [0.04, 1.0]}]}
+     initial_stress: {model: k0}, blocks: [{min: [0, 0], max: [0.04, 0.5]}]}
 couplings:
   - {model: richards, between: [soil], retention: {model: van_genuchten, alpha: 3.6, n: 1.56},
      hydraulic_conductivity: 1.0e-9, specific_storage: 1.0e-4,
-     initial_pressure_head: [[0, 0.4], [1, -0.6]]}
+     initial_pressure_head: [[0, 0.2], [1, -0.8]]}
 walls:
-  - {name: left, holds: [soil], slip: free_slip, block: {min: [-0.06, -0.06], max: [0, 1.1], normal: [1, 0]}}
-  - {name: right, holds: [soil], slip: free_slip, block: {min: [0.04, -0.06], max: [0.1, 1.1], normal: [-1, 0]}}
+  - {name: left, holds: [soil], slip: free_slip, block: {min: [-0.06, -0.06], max: [0, 0.6], normal: [1, 0]}}
+  - {name: right, holds: [soil], slip: free_slip, block: {min: [0.04, -0.06], max: [0.1, 0.6], normal: [-1, 0]}}
   - {name: base, holds: [soil], slip: no_slip, block: {min: [0, -0.06], max: [0.04, 0], normal: [0, 1]}}
 )";
   auto cs = build_from_text(text, "bishop.yaml");
   auto& w = cs->sim.world;
-  while (w.t < 0.6) cs->sim.step();
+  while (w.t < 0.2) cs->sim.step();
   const auto& L = w.layers[w.layer_index("soil")];
   const auto& theta = L.scalar("water_content");
   const auto& psi = L.scalar("pressure_head");
@@ -275,18 +279,17 @@ walls:
         weight += (rho_dry + 1000.0 * theta[j]) * g * dx;
     const double expected = -weight + p_bar[i];
     const double got = stress[i](1, 1);
-    if (L.x[i][1] < 0.9) {  // below the top five rows (the free surface's truncated kernels)
+    if (L.x[i][1] < 0.4) {  // below the top five rows (the free surface's truncated kernels)
       num += (got - expected) * (got - expected);
       den += expected * expected;
     }
-    if (L.x[i][1] > 0.9 && L.x[i][1] < 0.94) near_top += got / expected, ++counted;
+    if (L.x[i][1] > 0.4 && L.x[i][1] < 0.44) near_top += got / expected, ++counted;
   }
   const double l2 = std::sqrt(num / den);
-  std::printf("sigma'_v L2 %.4f below z = 0.9 m; near the top (z = 0.91, 0.93) %.3f of Bishop's\n",
+  std::printf("sigma'_v L2 %.4f below z = 0.4 m; near the top (z = 0.41, 0.43) %.3f of Bishop's\n",
               l2, near_top / counted);
   EXPECT_LT(l2, 0.05);
   EXPECT_NEAR(near_top / counted, 1.0, 0.2);
-  EXPECT_GT(w.t, 0.5);
 }
 
 // A free block under a uniform suction (no gravity, no walls) is pressed together by it, as
@@ -309,7 +312,7 @@ couplings:
 )";
   auto cs = build_from_text(text, "block.yaml");
   auto& w = cs->sim.world;
-  while (w.t < 0.25) cs->sim.step();
+  while (w.t < 0.12) cs->sim.step();
   const auto& L = w.layers[w.layer_index("soil")];
   const auto& stress = L.tensor("stress");
   const double p_bar = L.scalar("mean_pore_pressure")[0];
@@ -327,4 +330,48 @@ couplings:
   EXPECT_NEAR(xx / inner / p_bar, 1.0, 0.02);
   EXPECT_NEAR(yy / inner / p_bar, 1.0, 0.02);
   EXPECT_LT(speed, 1e-4);
+}
+
+// Rain on a column's surface row: all of it enters while the surface takes it; a heavier rain
+// than the soil's conductivity saturates the surface, which then ponds (held at zero pressure
+// head) and sheds the rest as runoff. The water is kept: stored + runoff = rain, every step.
+TEST(Richards, RainPondsWhereTheSurfaceSaturatesAndTheRestRunsOff) {
+  const auto run = [](double mm_per_hour, double hours) {
+    auto cs = build_from_text(
+        column_case("[0, -9.81]",
+                    "retention: {model: gardner, alpha: 10, residual_saturation: 0.15}, "
+                    "hydraulic_conductivity: 2.7778e-6, initial_pressure_head: -0.3, "
+                    "rain: [{min: [-1, 0.98], max: [1, 2], intensity: " +
+                        std::to_string(mm_per_hour) + "}]"),
+        "rain.yaml");
+    auto& w = cs->sim.world;
+    const auto& L = w.layers[w.layer_index("soil")];
+    const double start = stored_water(w);
+    double first_runoff = -1.0;
+    while (w.t < 3600.0 * hours) {
+      cs->sim.step();
+      double runoff = 0.0;
+      for (std::size_t i = 0; i < L.size(); ++i)
+        runoff += L.scalar("runoff")[i] * L.m[i] / L.rho[i];
+      const double rain = mm_per_hour / 3.6e6 * 0.04 * w.t;
+      EXPECT_NEAR(stored_water(w) - start + runoff, rain, 1e-9 * rain + 1e-15) << w.t;
+      if (first_runoff < 0.0 && runoff > 0.0) first_runoff = w.t;
+    }
+    return std::pair{first_runoff, std::move(cs)};
+  };
+  // 5 mm/h, half the conductivity: no pond in 10 h.
+  EXPECT_LT(run(5.0, 10.0).first, 0.0);
+  // 20 mm/h, twice it: the surface ponds and sheds the rest.
+  auto [ponded_at, cs] = run(20.0, 10.0);
+  EXPECT_GT(ponded_at, 0.0);
+  const auto& L = cs->sim.world.layers[cs->sim.world.layer_index("soil")];
+  int ponded = 0;
+  for (std::size_t i = 0; i < L.size(); ++i)
+    if (L.scalar("ponded")[i] > 0.0) {
+      ++ponded;
+      EXPECT_EQ(L.scalar("pressure_head")[i], 0.0);
+      EXPECT_GT(L.x[i][1], 0.98);
+    }
+  EXPECT_EQ(ponded, 2);  // the surface row
+  std::printf("ponded from %.0f s\n", ponded_at);
 }

@@ -410,3 +410,35 @@ TEST(Infiltration, GreenAmptPondedInfiltrationWithinFivePercent) {
   // The base has not felt the front: the soil there keeps its initial suction.
   EXPECT_NEAR(s.of("psi_base").back(), -0.446, 0.005);
 }
+
+// Rain of 20 mm/h on the Green-Ampt soil (cases/rain_ponding) at dx = 1 cm: the water is kept
+// (stored + runoff = rain), the surface ponds within 10 % of Mein and Larson's t_p = K psi_f
+// d_theta / (i (i - K)) = 1.367 h (+3.7 % measured: Mein-Larson is Green-Ampt's sharp front), and
+// F(3 h) lies within Green-Ampt's 5 % of its solution from the ponding on (+0.2 %).
+TEST(Infiltration, RainPondsNearMeinLarsonAndKeepsItsWater) {
+  const double k = 0.65, drive = 16.7 * 0.340, rain = 2.0;  // cm/h, cm, cm/h
+  const double t_p = k * drive / (rain * (rain - k)), f_p = rain * t_p;
+  const double shift = (f_p - drive * std::log1p(f_p / drive)) / k;  // ponded time to take f_p
+  double f_3h = f_p;
+  for (int it = 0; it < 300; ++it)
+    f_3h = k * (3.0 - t_p + shift) + drive * std::log1p(f_3h / drive);
+  const auto r = run_seepage_case("rain_ponding/rain_ponding.yaml",
+                                  {"particles.dx=0.01", "output.vtk=false", "output.hdf5=false"},
+                                  "rain_ponding");
+  const auto& s = r.report.series;
+  const auto& stored = s.of("stored_water");
+  const auto& runoff = s.of("runoff");
+  double ponded_at = -1.0;
+  for (std::size_t q = 0; q < s.t.size(); ++q) {
+    const double in = 100.0 * (stored[q] - stored.front() + runoff[q]);
+    ASSERT_NEAR(in, rain * s.t[q] / 3600.0, 1e-6 * rain * s.t[q] / 3600.0 + 1e-9) << s.t[q];
+    if (ponded_at < 0.0 && runoff[q] > 0.0) ponded_at = s.t[q - 1] / 3600.0;  // ponds after it
+  }
+  const double f = r.results.at("infiltration_3h_cm");
+  std::printf(
+      "ponding from %.3f h (Mein-Larson %.3f); F(3 h) %.3f cm (Green-Ampt %.3f); runoff "
+      "%.3f cm\n",
+      ponded_at, t_p, f, f_3h, r.results.at("runoff_3h_cm"));
+  EXPECT_NEAR(ponded_at / t_p, 1.0, 0.10);
+  EXPECT_NEAR(f / f_3h, 1.0, 0.05);
+}

@@ -34,7 +34,8 @@ void register_couplings(CouplingRegistry<D>& r) {
       {ParamSpec::words("between", "the soil layer it acts on: [soil] (with porosity)"),
        ParamSpec::table("retention", "a retention law {model: van_genuchten, ...}"),
        {"hydraulic_conductivity", "m/s", NAN, 0.0, 1e300, "k_sat, saturated", true},
-       {"specific_storage", "1/m", 0.0, 0.0, 1e300, "S_s where the pressure head is positive"},
+       {"specific_storage", "1/m", 0.0, 0.0, 1e300,
+        "S_s where saturated (psi > 0, or psi > -h_b for a law with an air-entry head)"},
        {"water_density", "kg/m^3", 1000.0, 0.0, 1e300, "rho_w, for the pore pressure", true},
        ParamSpec::table("initial_pressure_head",
                         "m: a number, or [[height, pressure head], ...] along the vertical"),
@@ -48,6 +49,11 @@ void register_couplings(CouplingRegistry<D>& r) {
        ParamSpec::table("inflow",
                         "list of {min, max, flux}: water in per unit area, m/s (a number or "
                         "[[time, flux], ...])",
+                        "none"),
+       ParamSpec::table("rain",
+                        "list of {min, max, intensity}: rain in mm/h (a number or [[time, "
+                        "intensity], ...]) on the zone's particles, ponding where they saturate "
+                        "(the rest runs off: field runoff)",
                         "none")},
       "unsaturated flow as a field on the soil's particles (mixed-form Richards): water content, "
       "pressure head from a retention law, SPH divergence of k grad H");

@@ -33,6 +33,7 @@
 
 namespace geosph {
 
+inline const std::string kPonded = "ponded", kRunoff = "runoff", kRunoffRate = "runoff_rate";
 inline const std::string kPressureHead = "pressure_head", kWaterContent = "water_content",
                          kWaterContentRate = "water_content_rate", kSaturation = "saturation",
                          kTotalHead = "total_head", kMeanPorePressure = "mean_pore_pressure";
@@ -49,6 +50,9 @@ template <int D>
 struct InflowZone {
   Vec<D> min, max;
   PiecewiseLinear flux{{{0.0, 0.0}}};  // m/s into the soil per unit area, against time
+  // Rain: a particle that saturates ponds (held at zero pressure head, what comes beyond the
+  // soil's take running off) until the soil draws more than the rain brings.
+  bool ponds = false;
   bool contains(const Vec<D>& x) const { return inside_box<D>(x, min, max); }
 };
 
@@ -86,6 +90,8 @@ class RichardsCoupling final : public Component<D> {
          {kPressureHead, kWaterContent, kWaterContentRate, kSaturation, kTotalHead,
           kMeanPorePressure, std::string("pore_pressure"), std::string("hydraulic_conductivity")})
       soil.add_scalar(f);
+    if (ponding())
+      for (const auto& f : {kPonded, kRunoff, kRunoffRate}) soil.add_scalar(f);
     for (auto* w : walls) {
       w->add_scalar(kTotalHead);
       w->add_scalar("hydraulic_conductivity");
@@ -173,7 +179,9 @@ class RichardsCoupling final : public Component<D> {
   }
 
   std::vector<TimeLevel> time_levels(const World<D>&) const override {
-    return {{soil_, kWaterContent, kWaterContentRate, Advance::forward}};
+    std::vector<TimeLevel> out{{soil_, kWaterContent, kWaterContentRate, Advance::forward}};
+    if (ponding()) out.push_back({soil_, kRunoff, kRunoffRate, Advance::forward});
+    return out;
   }
 
   // The pressure head, saturation, conductivity and total head of the new water content.
@@ -185,6 +193,7 @@ class RichardsCoupling final : public Component<D> {
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < n; ++i) psi[i] = pressure_head(theta[i]);
     hold(w);
+    if (ponding()) pond(w);
     derived(w);
   }
 
@@ -240,6 +249,35 @@ class RichardsCoupling final : public Component<D> {
   double conductivity_at(double suction_head) const {
     return p_.saturated_conductivity *
            law_->relative_permeability(law_->effective_saturation(suction_head));
+  }
+  bool ponding() const {
+    return std::any_of(inflow_.begin(), inflow_.end(), [](const auto& z) { return z.ponds; });
+  }
+  bool in_rain(const Vec<D>& x) const {
+    for (const auto& z : inflow_)
+      if (z.ponds && z.contains(x)) return true;
+    return false;
+  }
+  // A rain particle that saturates ponds: held at zero pressure head, the water beyond it run
+  // off; a ponded one whose water fell (the soil drew more than the rain) no longer ponds.
+  void pond(World<D>& w) {
+    auto& L = w.layers[soil_];
+    auto& psi = L.scalar(kPressureHead);
+    auto& theta = L.scalar(kWaterContent);
+    auto& ponded = L.scalar(kPonded);
+    auto& runoff = L.scalar(kRunoff);
+    const double full = water_content(0.0);
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      if (!in_rain(L.x[i]) || held(L.x[i])) continue;
+      if (ponded[i] > 0.0 && theta[i] < full) {
+        ponded[i] = 0.0;
+      } else if (ponded[i] > 0.0 || psi[i] >= 0.0) {
+        ponded[i] = 1.0;
+        runoff[i] += theta[i] - full;
+        theta[i] = full;
+        psi[i] = 0.0;
+      }
+    }
   }
   bool held(const Vec<D>& x) const {
     for (const auto& z : held_)
@@ -512,6 +550,14 @@ class RichardsCoupling final : public Component<D> {
     gather<D>(w.neighbours, soil_, L, w.kernel, dest, soil, walls);
     for (std::size_t i = 0; i < L.owned(); ++i)
       if (held(L.x[i])) rate[i] = 0.0;
+    if (!ponding()) return;
+    // A pond keeps its particle full: what the rain brings beyond the soil's take runs off.
+    const auto& ponded = L.scalar(kPonded);
+    auto& runoff = L.scalar(kRunoffRate);
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      runoff[i] = 0.0;
+      if (ponded[i] > 0.0 && rate[i] > 0.0) runoff[i] = rate[i], rate[i] = 0.0;
+    }
   }
 
   // The axis nearest to gravity (the last where there is none): the vertical of an inflow zone.

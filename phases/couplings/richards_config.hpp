@@ -1,6 +1,6 @@
 // Reads a Richards coupling of a case: the soil layer it acts on (one, with its porosity), the
 // retention law from the registry, the saturated conductivity, the initial pressure head (a
-// number or a profile against height), held-head zones and inflow zones.
+// number or a profile against height), held-head zones, inflow zones and rain.
 #pragma once
 
 #include <map>
@@ -68,6 +68,18 @@ std::unique_ptr<RichardsCoupling<D>> make_richards_coupling(const Config& c,
   std::vector<InflowZone<D>> inflow;
   for (const auto& z : c.list("inflow")) {
     InflowZone<D> zone{z.vec<D>("min"), z.vec<D>("max"), piecewise_linear(z, "flux", "time")};
+    z.done();
+    inflow.push_back(std::move(zone));
+  }
+  // Rain in mm/h on the particles of a zone (the surface row), ponding where they saturate.
+  for (const auto& z : c.list("rain")) {
+    std::vector<std::array<double, 2>> points;
+    const PiecewiseLinear intensity = piecewise_linear(z, "intensity", "time");
+    for (const auto& [t, mm_per_hour] : intensity.points()) {
+      if (mm_per_hour < 0.0) z.fail("intensity", "rain is not negative (mm/h)");
+      points.push_back({t, mm_per_hour / 3.6e6});
+    }
+    InflowZone<D> zone{z.vec<D>("min"), z.vec<D>("max"), PiecewiseLinear(std::move(points)), true};
     z.done();
     inflow.push_back(std::move(zone));
   }
