@@ -379,6 +379,16 @@ TEST(Infiltration, LinearColumnFollowsTheSeries) {
   }
 }
 
+// Green-Ampt's cumulative infiltration (cm) after `hours` of ponded time, from the fixed point of
+// F = K t + psi_f d_theta ln(1 + F / (psi_f d_theta)); drive = psi_f d_theta (cm), k in cm/h.
+namespace {
+double green_ampt_infiltration(double k, double drive, double hours) {
+  double f = k * hours + drive;
+  for (int it = 0; it < 300; ++it) f = k * hours + drive * std::log1p(f / drive);
+  return f;
+}
+}  // namespace
+
 // Green-Ampt ponded infiltration (REFERENCES 5): the water the column takes in, F, within 5 % of
 // F - psi_f d_theta ln(1 + F / (psi_f d_theta)) = K t at 0.25, 0.5, 1 and 2 h, at dx = 1 cm (a
 // Brooks-Corey soil with Green and Ampt's K, psi_f and d_theta; -2.3 / -1.1 / -0.8 / -0.9 %
@@ -386,10 +396,7 @@ TEST(Infiltration, LinearColumnFollowsTheSeries) {
 TEST(Infiltration, GreenAmptPondedInfiltrationWithinFivePercent) {
   const double k = 0.65, psi_f = 16.7, d_theta = 0.340;  // cm/h, cm, -
   const auto green_ampt = [&](double hours) {
-    double f = k * hours + psi_f * d_theta;
-    for (int it = 0; it < 200; ++it)
-      f = k * hours + psi_f * d_theta * std::log1p(f / (psi_f * d_theta));
-    return f;
+    return green_ampt_infiltration(k, psi_f * d_theta, hours);
   };
   const std::vector<std::pair<double, double>> table{
       {0.25, 1.469}, {0.5, 2.144}, {1.0, 3.166}, {2.0, 4.754}};  // h, cm (REFERENCES 5)
@@ -419,9 +426,7 @@ TEST(Infiltration, RainPondsNearMeinLarsonAndKeepsItsWater) {
   const double k = 0.65, drive = 16.7 * 0.340, rain = 2.0;  // cm/h, cm, cm/h
   const double t_p = k * drive / (rain * (rain - k)), f_p = rain * t_p;
   const double shift = (f_p - drive * std::log1p(f_p / drive)) / k;  // ponded time to take f_p
-  double f_3h = f_p;
-  for (int it = 0; it < 300; ++it)
-    f_3h = k * (3.0 - t_p + shift) + drive * std::log1p(f_3h / drive);
+  const double f_3h = green_ampt_infiltration(k, drive, 3.0 - t_p + shift);
   const auto r = run_seepage_case("rain_ponding/rain_ponding.yaml",
                                   {"particles.dx=0.01", "output.vtk=false", "output.hdf5=false"},
                                   "rain_ponding");

@@ -56,6 +56,14 @@ std::pair<std::string, std::string> probe_pair(const Config& c,
   return {of[0], of[1]};
 }
 
+// A result's name and the probe of its key `probe`.
+std::pair<std::string, std::string> one_probe(const Config& c,
+                                              const std::vector<std::string>& probes) {
+  c.string("model");
+  auto n = c.string("name");
+  return {n, probe_name(c, "probe", probes)};
+}
+
 // A result's name and the two probes of its key `of`.
 std::array<std::string, 3> two_probes(const Config& c, const std::vector<std::string>& probes) {
   c.string("model");
@@ -231,9 +239,7 @@ void register_results(ResultRegistry& r) {
   r.add(
       "relative_change",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
-        c.string("model");
-        auto n = c.string("name");
-        auto p = probe_name(c, "probe", probes);
+        const auto [n, p] = one_probe(c, probes);
         c.done();
         return std::make_unique<RelativeChange>(n, p);
       },
@@ -241,9 +247,7 @@ void register_results(ResultRegistry& r) {
   r.add(
       "range",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
-        c.string("model");
-        auto n = c.string("name");
-        auto p = probe_name(c, "probe", probes);
+        const auto [n, p] = one_probe(c, probes);
         const double from = c.number("from", 0.0, geosph::Range::non_negative());
         c.done();
         return std::make_unique<ValueRange>(n, p, from);
@@ -253,9 +257,7 @@ void register_results(ResultRegistry& r) {
   r.add(
       "change",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
-        c.string("model");
-        auto n = c.string("name");
-        auto p = probe_name(c, "probe", probes);
+        const auto [n, p] = one_probe(c, probes);
         const double at = c.has("at") ? c.number("at", geosph::Range::non_negative()) : NAN;
         const double scale = c.number("scale", 1.0);
         c.done();
@@ -268,9 +270,7 @@ void register_results(ResultRegistry& r) {
   r.add(
       "maximum",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
-        c.string("model");
-        auto n = c.string("name");
-        auto p = probe_name(c, "probe", probes);
+        const auto [n, p] = one_probe(c, probes);
         const double from = c.number("from", 0.0, geosph::Range::non_negative());
         c.done();
         return std::make_unique<Maximum>(n, p, from);
@@ -304,9 +304,7 @@ void register_results(ResultRegistry& r) {
   r.add(
       "reference_rms",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
-        c.string("model");
-        auto n = c.string("name");
-        auto p = probe_name(c, "probe", probes);
+        const auto [n, p] = one_probe(c, probes);
         const double ts = c.number("time_scale", 1.0, geosph::Range::positive());
         const double vs = c.number("value_scale", 1.0, geosph::Range::positive());
         const double until = c.number("until", 1e300);

@@ -348,11 +348,7 @@ class RichardsCoupling final : public Component<D> {
     for (long ii = 0; ii < n; ++ii) {
       const auto i = static_cast<std::size_t>(ii);
       const Vec<D> image = W.x[i] + 2.0 * behind[i] * normal[i];
-      double nearest = std::numeric_limits<double>::infinity();
-      std::size_t found = S.size();
-      w.neighbours.visit(image, soil_, S.x, [&](std::uint32_t j, const Vec<D>&, double r2) {
-        if (r2 < nearest) nearest = r2, found = j;
-      });
+      auto [found, nearest] = nearest_particle(w, soil_, image, [](std::uint32_t) { return true; });
       if (nearest > tolerance) {
         if (nearest < off_lattice) ++misplaced;
         found = S.size();
@@ -377,6 +373,18 @@ class RichardsCoupling final : public Component<D> {
           " of its particles mirror to between soil particles): place its block whole spacings "
           "from the soil's, its face where the soil ends");
   }
+  // The particle of a layer nearest to a point among those `accept` takes, and its squared
+  // distance (the layer's size and infinity where none is within the neighbour search's reach).
+  template <class Accept>
+  static std::pair<std::size_t, double> nearest_particle(const World<D>& w, std::size_t layer,
+                                                         const Vec<D>& x, Accept accept) {
+    const auto& L = w.layers[layer];
+    std::pair<std::size_t, double> best{L.size(), std::numeric_limits<double>::infinity()};
+    w.neighbours.visit(x, layer, L.x, [&](std::uint32_t j, const Vec<D>&, double r2) {
+      if (r2 < best.second && accept(j)) best = {j, r2};
+    });
+    return best;
+  }
   // A wall particle with no soil at its image, where the image lies in another wall: the values
   // of the wall particle there (itself an image of the soil, or of the soil through a held
   // face). Up to D passes, for the edges and corners of a box.
@@ -397,12 +405,9 @@ class RichardsCoupling final : public Component<D> {
             if (other == wl) continue;
             const auto& O = w.layers[other];
             const auto& other_k = O.scalar("hydraulic_conductivity");
-            double nearest = tolerance;
-            std::size_t found = O.size();
-            w.neighbours.visit(image, other, O.x, [&](std::uint32_t j, const Vec<D>&, double r2) {
-              if (r2 <= nearest && other_k[j] >= 0.0) nearest = r2, found = j;
-            });
-            if (found == O.size()) continue;
+            const auto [found, nearest] = nearest_particle(
+                w, other, image, [&](std::uint32_t j) { return other_k[j] >= 0.0; });
+            if (nearest > tolerance) continue;
             head[i] = O.scalar(kTotalHead)[found];
             conductivity[i] = other_k[found];
             changed = true;

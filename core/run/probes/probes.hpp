@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -292,6 +293,20 @@ class FieldMaximumProbe final : public Probe<D> {
   Vec<D> lo_, hi_;
 };
 
+// Sum V f and sum V over a layer's particles inside a box, V = m / rho.
+template <int D>
+std::pair<double, double> volume_sums(const ParticleSet<D>& L, const std::vector<double>& f,
+                                      const Vec<D>& lo, const Vec<D>& hi) {
+  double sum = 0.0, volume = 0.0;
+  for (std::size_t i = 0; i < L.owned(); ++i) {
+    if (!inside_box<D>(L.x[i], lo, hi)) continue;
+    const double v = L.m[i] / L.rho[i];
+    sum += v * f[i];
+    volume += v;
+  }
+  return {sum, volume};
+}
+
 // Volume-weighted mean of a named scalar field over a layer or a box of it, sum V f / sum V with
 // V = m / rho (the mean pore pressure of a consolidating layer: U = 1 - mean / u0).
 template <int D>
@@ -301,14 +316,7 @@ class FieldMeanProbe final : public Probe<D> {
       : Probe<D>(std::move(name)), layer_(layer), field_(std::move(field)), lo_(lo), hi_(hi) {}
   double sample(const World<D>& w) const override {
     const auto& L = w.layers[layer_];
-    const auto& f = L.scalar(field_);
-    double sum = 0.0, volume = 0.0;
-    for (std::size_t i = 0; i < L.owned(); ++i) {
-      if (!inside_box<D>(L.x[i], lo_, hi_)) continue;
-      const double v = L.m[i] / L.rho[i];
-      sum += v * f[i];
-      volume += v;
-    }
+    const auto [sum, volume] = volume_sums<D>(L, L.scalar(field_), lo_, hi_);
     return volume > 0.0 ? sum / volume : 0.0;
   }
 
@@ -334,11 +342,7 @@ class FieldIntegralProbe final : public Probe<D> {
         area_(area) {}
   double sample(const World<D>& w) const override {
     const auto& L = w.layers[layer_];
-    const auto& f = L.scalar(field_);
-    double sum = 0.0;
-    for (std::size_t i = 0; i < L.owned(); ++i)
-      if (inside_box<D>(L.x[i], lo_, hi_)) sum += L.m[i] / L.rho[i] * f[i];
-    return sum / area_;
+    return volume_sums<D>(L, L.scalar(field_), lo_, hi_).first / area_;
   }
 
  private:
