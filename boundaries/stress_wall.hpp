@@ -39,8 +39,10 @@ class StressWall final : public Component<D> {
                 fields_of(wall, mirror ? std::vector<std::string>{"stress", kSlipVelocity}
                                        : std::vector<std::string>{"stress"}),
                 [this](World<D>& world) { extrapolate(world); }};
-    st.from(soil, mirror ? std::vector<std::string>{"x", "stress", "rho", "v"}
-                         : std::vector<std::string>{"x", "stress", "rho"});
+    std::vector<std::string> reads{"x", "stress", "rho"};
+    if (mirror) reads.push_back("v");
+    if (w.layers[soil_].has_scalar(kCarriedWaterDensity)) reads.push_back(kCarriedWaterDensity);
+    st.from(soil, reads);
     return {std::move(st)};
   }
 
@@ -56,7 +58,9 @@ class StressWall final : public Component<D> {
                    w.gravity,
                    mirror ? &W.vector(kSlipVelocity) : nullptr,
                    frictional ? contact_.friction_coefficient : -1.0,
-                   w.dt / kernel_h(w.kernel)};
+                   w.dt / kernel_h(w.kernel),
+                   S.has_scalar(kCarriedWaterDensity) ? &S.scalar(kCarriedWaterDensity) : nullptr,
+                   flat(W)};
     run_interaction<D>(w.neighbours, wall_, W, {{soil_, &S}}, w.kernel, ex);
   }
 
@@ -73,6 +77,8 @@ class StressWall final : public Component<D> {
     std::vector<Vec<D>>* slip_velocity;  // null unless the wall is a mirror
     double friction;                     // tan(phi_wall) of a frictional wall; < 0 otherwise
     double dt_over_h;                    // sets the speed below which the soil sticks
+    const std::vector<double>* carried;  // the pore water the soil carries; null if none
+    bool flat;                           // one normal for the whole wall (no corners)
     Acc initialize(std::size_t) const { return {}; }
     void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
                   const Pair<D>& pr) const {
@@ -80,14 +86,30 @@ class StressWall final : public Component<D> {
       acc.w += pr.w;
       acc.sw += pr.w * soil_stress[j];
       if (friction >= 0.0) acc.rho += pr.w * s.set->rho[j];  // only friction needs it
-      acc.rho_x += s.set->rho[j] * pr.w * pr.xij;
+      // The overburden over the gap weighs what the soil carries: its pore water too.
+      const double rho_j = carried ? s.set->rho[j] + (*carried)[j] : s.set->rho[j];
+      acc.rho_x += rho_j * pr.w * pr.xij;
       if (slip_velocity) acc.v += pr.w * s.set->v[j];
     }
     void update(std::size_t i, const Acc& acc) const {
       stress[i] = acc.w > 0.0 ? Mat3((acc.sw - gravity.dot(acc.rho_x) * Mat3::Identity()) / acc.w)
                               : Mat3::Zero();
-      if (!slip_velocity) return;
       const Vec<D>& n = normal[i];
+      if (!slip_velocity) {
+        // Under soil that rests on a flat wall with gravity along it too (a slope's base), the
+        // shear grows into the wall as the traction does, d(sigma n)/dn = -rho g: the wall
+        // carries the soil's downslope weight (without it the row beside it slid off at once).
+        // Not at a box's corners, whose normals lean: there the soil's stress varies along it.
+        const Vec<D> g_t = gravity - gravity.dot(n) * n;
+        if (flat && acc.w > 0.0 && gravity.dot(n) < 0.0 && !g_t.isZero(0.0)) {
+          const double rho_dn = n.dot(acc.rho_x) / acc.w;  // rho (x_w - x_f) . n, the gap below
+          Mat3 shear = Mat3::Zero();
+          shear.template topLeftCorner<D, D>() =
+              -rho_dn * (g_t * n.transpose() + n * g_t.transpose());
+          stress[i] += shear;
+        }
+        return;
+      }
       const Vec<D> v = acc.w > 0.0 ? Vec<D>(acc.v / acc.w) : Vec<D>::Zero();
       Vec<D> traction = Vec<D>::Zero();  // the friction's shear on the wall plane
       if (friction >= 0.0 && acc.w > 0.0) {
@@ -123,9 +145,22 @@ class StressWall final : public Component<D> {
       (*slip_velocity)[i] = v - 2.0 * v.dot(n) * n;
     }
   };
+  // Whether every particle of the wall has one normal: a flat wall (a block), not a box. Walls
+  // do not move, so it is found once.
+  bool flat(const ParticleSet<D>& W) {
+    if (flat_ < 0) {
+      const auto& n = W.vector("normal");
+      flat_ = 1;
+      for (std::size_t i = 1; i < W.size(); ++i)
+        if ((n[i] - n[0]).squaredNorm() > 1e-20) flat_ = 0;
+    }
+    return flat_ == 1;
+  }
+
   std::string name_;
   std::size_t wall_, soil_;
   WallContact contact_;
+  int flat_ = -1;  // unknown yet
 };
 
 }  // namespace geosph

@@ -1,5 +1,6 @@
-// Cell-linked list on one grid shared by all layers (cell size = kernel support), rebuilt each
-// step by a counting sort; queries within a layer and between two layers walk the same cells.
+// Cell-linked list on one grid shared by all layers (cells at least the kernel support wide),
+// rebuilt each step by a counting sort; queries within a layer and between two layers walk the
+// same cells. On a periodic axis the grid spans the period and wraps, and x_ij crosses the seam.
 #pragma once
 
 #include <algorithm>
@@ -7,9 +8,11 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "core/particles.hpp"
+#include "core/periodic.hpp"
 
 namespace geosph {
 
@@ -22,14 +25,17 @@ struct CellList {
 template <int D>
 class NeighbourSearch {
  public:
-  double cell_size() const { return cell_; }
+  double cell_size() const { return support_; }
   std::size_t cell_count() const { return total_; }
   const CellList& cells(std::size_t layer) const { return lists_[layer]; }
 
-  // Grid over the bounding box of every layer, then one cell list per layer.
-  void rebuild(const std::vector<ParticleSet<D>>& layers, double support) {
-    cell_ = support;
-    inv_cell_ = 1.0 / support;
+  // Grid over the bounding box of every layer (over the period on a periodic axis, whose
+  // particles must lie in [min, min + length)), then one cell list per layer.
+  void rebuild(const std::vector<ParticleSet<D>>& layers, double support,
+               const Periodicity<D>& periodic = {}) {
+    support_ = support;
+    periodic_ = periodic;
+    periodic_any_ = periodic.any();
     std::array<double, D> lo_a, hi_a;
     lo_a.fill(std::numeric_limits<double>::max());
     hi_a.fill(std::numeric_limits<double>::lowest());
@@ -52,10 +58,22 @@ class NeighbourSearch {
       hi[d] = hi_a[d];
     }
     if (lo[0] > hi[0]) lo = hi = Vec<D>::Zero();
-    origin_ = lo - Vec<D>::Constant(cell_);
     total_ = 1;
     for (int d = 0; d < D; ++d) {
-      dims_[d] = static_cast<int>(std::floor((hi[d] - origin_[d]) * inv_cell_)) + 2;
+      if (periodic.axis[d]) {
+        // A whole number of cells over the period, each at least the support: three at least,
+        // so that the cells around any cell are three distinct ones.
+        dims_[d] = static_cast<int>(std::floor(periodic.length[d] / support));
+        if (dims_[d] < 3)
+          throw std::invalid_argument(
+              "a periodic axis must be at least three kernel supports long");
+        origin_[d] = periodic.min[d];
+        inv_cell_[d] = dims_[d] / periodic.length[d];
+      } else {
+        origin_[d] = lo[d] - support;
+        inv_cell_[d] = 1.0 / support;
+        dims_[d] = static_cast<int>(std::floor((hi[d] - origin_[d]) * inv_cell_[d])) + 2;
+      }
       total_ *= static_cast<std::size_t>(dims_[d]);
     }
     lists_.resize(layers.size());
@@ -65,21 +83,25 @@ class NeighbourSearch {
   std::size_t cell_index(const Vec<D>& x) const {
     std::size_t c = 0;
     for (int d = D - 1; d >= 0; --d) {
-      int k = static_cast<int>((x[d] - origin_[d]) * inv_cell_);
+      int k = static_cast<int>((x[d] - origin_[d]) * inv_cell_[d]);
       k = std::clamp(k, 0, dims_[d] - 1);
       c = c * static_cast<std::size_t>(dims_[d]) + static_cast<std::size_t>(k);
     }
     return c;
   }
 
-  // Calls f(j, x_i - x_j, r^2) for every particle j of `layer` with r < cell size.
+  // Calls f(j, x_i - x_j, r^2) for every particle j of `layer` with r < the support.
   template <class F>
   void visit(const Vec<D>& xi, std::size_t layer, const std::vector<Vec<D>>& xs, F&& f) const {
     const CellList& cl = lists_[layer];
-    const double r2max = cell_ * cell_;
+    const double r2max = support_ * support_;
+    if (periodic_any_) {
+      visit_periodic(cl, xi, xs, r2max, f);
+      return;
+    }
     std::array<int, D> c;
     for (int d = 0; d < D; ++d)
-      c[d] = std::clamp(static_cast<int>((xi[d] - origin_[d]) * inv_cell_), 1, dims_[d] - 2);
+      c[d] = std::clamp(static_cast<int>((xi[d] - origin_[d]) * inv_cell_[d]), 1, dims_[d] - 2);
     // Neighbour cells are visited row by row, so that each row is one contiguous range.
     if constexpr (D == 2) {
       for (int dy = -1; dy <= 1; ++dy) {
@@ -104,6 +126,39 @@ class NeighbourSearch {
   }
 
  private:
+  // Cell by cell: a neighbour cell across the seam is taken with x_i moved by the period, so
+  // that x_ij is the pair's distance through the seam.
+  template <class F>
+  void visit_periodic(const CellList& cl, Vec<D> xi, const std::vector<Vec<D>>& xs, double r2max,
+                      F& f) const {
+    periodic_.wrap(xi);  // a point given outside the period (a wall's image) is taken inside it
+    std::array<int, D> c;
+    for (int d = 0; d < D; ++d) {
+      const int lo = periodic_.axis[d] ? 0 : 1, hi = dims_[d] - (periodic_.axis[d] ? 1 : 2);
+      c[d] = std::clamp(static_cast<int>(std::floor((xi[d] - origin_[d]) * inv_cell_[d])), lo, hi);
+    }
+    constexpr int kCells = D == 1 ? 3 : D == 2 ? 9 : 27;
+    for (int m = 0; m < kCells; ++m) {
+      std::size_t cell = 0;
+      Vec<D> at = xi;
+      int rest = m;
+      std::array<int, D> k;
+      for (int d = 0; d < D; ++d) {
+        k[d] = c[d] + rest % 3 - 1;
+        rest /= 3;
+        if (k[d] < 0) {
+          k[d] += dims_[d];
+          at[d] += periodic_.length[d];
+        } else if (k[d] >= dims_[d]) {
+          k[d] -= dims_[d];
+          at[d] -= periodic_.length[d];
+        }
+      }
+      for (int d = D - 1; d >= 0; --d) cell = cell * static_cast<std::size_t>(dims_[d]) + k[d];
+      scan(cl, cell, cell + 1, at, xs, r2max, f);
+    }
+  }
+
   template <class F>
   static void scan(const CellList& cl, std::size_t c0, std::size_t c1, const Vec<D>& xi,
                    const std::vector<Vec<D>>& xs, double r2max, F& f) {
@@ -132,8 +187,11 @@ class NeighbourSearch {
       cl.order[fill_position_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
   }
 
-  double cell_ = 1.0, inv_cell_ = 1.0;
+  double support_ = 1.0;
+  Vec<D> inv_cell_ = Vec<D>::Ones();
   Vec<D> origin_ = Vec<D>::Zero();
+  Periodicity<D> periodic_;
+  bool periodic_any_ = false;
   std::array<int, D> dims_{};
   std::size_t total_ = 0;
   std::vector<CellList> lists_;

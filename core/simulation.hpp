@@ -51,6 +51,7 @@ class Simulation {
   // Rates and dt at t = 0, so the first step has something to use.
   void initialize() {
     integrator_.start();
+    world.wrap_positions();
     sort_layers(true);
     for (auto& c : components) c->start(world);
     evaluate_rates();
@@ -125,6 +126,7 @@ class Simulation {
     for (auto& c : components) c->before_step(world);
     scheme->step(integrator_, dt);
     for (auto& c : components) c->after_step(world);
+    world.wrap_positions();
     world.t += dt;
     ++world.step;
     changes_.reset(world.layers.size());
@@ -188,7 +190,8 @@ class Simulation {
           return "non-finite position, velocity or density";
         if (control.check_domain)
           for (int d = 0; d < D; ++d)
-            if (L.x[i][d] < control.domain_min[d] || L.x[i][d] > control.domain_max[d])
+            if (!world.periodic.axis[d] &&
+                (L.x[i][d] < control.domain_min[d] || L.x[i][d] > control.domain_max[d]))
               return "left the domain";
         if (!(L.rho[i] > 0.0)) return "density not positive";
         return nullptr;

@@ -2,6 +2,7 @@
 // without knowing which phase it is.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <string>
 
@@ -20,6 +21,10 @@ struct WallContact {
   Slip slip = Slip::no_slip;
   double friction_coefficient = 0.0;  // tan(phi_wall) of a frictional wall
 };
+
+// The mass of pore water per volume that a skeleton carries (theta rho_w), a field of its layer
+// where a coupling puts the water's weight on it: a stress wall's overburden takes it too.
+inline const std::string kCarriedWaterDensity = "carried_water_density";
 
 class SolidLayer {
  public:
@@ -40,6 +45,9 @@ class SolidLayer {
   // pair terms of its momentum take the total, so that the total stress vanishes at a free
   // surface (its artificial stress stays that of its own stress).
   virtual void set_pore_pressure_field(const std::string& field) = 0;
+  // Its earth-pressure coefficient where it started from the geostatic state of its own
+  // weight (NaN otherwise): a coupling that adds weight or a pore pressure adds its share.
+  virtual double initial_k0() const { return std::nan(""); }
 };
 
 }  // namespace geosph

@@ -13,6 +13,7 @@
 #include "core/neighbours.hpp"
 #include "core/particle_changes.hpp"
 #include "core/particles.hpp"
+#include "core/periodic.hpp"
 #include "core/stage.hpp"
 #include "core/time_level.hpp"
 
@@ -29,8 +30,9 @@ struct World {
   Kernel<D> kernel{CubicSpline<D>(1.0)};
   NeighbourSearch<D> neighbours;
   Vec<D> gravity = Vec<D>::Zero();
-  double dx = 0.0;     // initial particle spacing
-  bool placed = true;  // false while a case is only checked: its layers stay empty
+  Periodicity<D> periodic;  // the domain's periodic axes (none unless a case names them)
+  double dx = 0.0;          // initial particle spacing
+  bool placed = true;       // false while a case is only checked: its layers stay empty
   double t = 0.0, dt = 0.0;
   std::size_t step = 0;
   std::vector<EnergyRecord> energy;  // by layer, where a phase keeps one (energy_of)
@@ -62,7 +64,26 @@ struct World {
     for (const auto& l : layers) n += l.size();
     return n;
   }
-  void rebuild_neighbours() { neighbours.rebuild(layers, kernel_support(kernel)); }
+  void rebuild_neighbours() { neighbours.rebuild(layers, kernel_support(kernel), periodic); }
+
+  // Moved particles that left through a periodic face enter through the other one. Between
+  // steps only: within a step a particle may lie just outside the period (the search allows it).
+  void wrap_positions() {
+    if (!periodic.any()) return;
+    for (std::size_t l = 0; l < layers.size(); ++l) {
+      if (!integrated[l]) continue;
+      auto& L = layers[l];
+      double potential_jump = 0.0;  // -m g . (x after - x before), summed in order
+      for (std::size_t i = 0; i < L.owned(); ++i) {
+        const Vec<D> before = L.x[i];
+        periodic.wrap(L.x[i]);
+        potential_jump -= L.m[i] * gravity.dot(L.x[i] - before);
+      }
+      // A wrap moves no mass in the field of gravity: the energy record's potential start
+      // follows the jump, so its balance sees only the motion.
+      if (l < energy.size() && energy[l].kept) energy[l].potential_start += potential_jump;
+    }
+  }
 };
 
 // A phase, boundary or coupling: contributes its work to the ordered stages of a step.

@@ -3,6 +3,8 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -77,4 +79,77 @@ TEST(NeighbourSearch, ParticleOutsideTheGridStillFindsItsNeighbours) {
   ns.visit(Vec<2>(5.0, 5.0), 0, layers[0].x,
            [&](std::uint32_t, const Vec<2>&, double) { ++count; });
   EXPECT_EQ(count, 0);
+}
+
+namespace {
+// Periodic axes against brute force with the shortest image of each pair.
+template <int D>
+void compare_periodic_with_brute_force(const std::array<bool, D>& axes) {
+  Periodicity<D> p;
+  p.axis = axes;
+  p.min = Vec<D>::Constant(-0.2);
+  p.length = Vec<D>::Constant(1.0);
+  std::vector<ParticleSet<D>> layers;
+  layers.push_back(random_layer<D>(D == 2 ? 700 : 600, 5, 1.0));
+  layers.push_back(random_layer<D>(300, 6, 1.0));
+  for (auto& L : layers)
+    for (auto& x : L.x) {
+      x.array() -= 0.2;
+      p.wrap(x);
+    }
+  const double support = 0.13;
+  NeighbourSearch<D> ns;
+  ns.rebuild(layers, support, p);
+  auto shortest = [&](Vec<D> xij) {
+    for (int d = 0; d < D; ++d)
+      if (axes[d]) xij[d] -= p.length[d] * std::round(xij[d] / p.length[d]);
+    return xij;
+  };
+  for (std::size_t a = 0; a < 2; ++a)
+    for (std::size_t b = 0; b < 2; ++b)
+      for (std::size_t i = 0; i < layers[a].size(); ++i) {
+        std::set<std::uint32_t> found, expected;
+        ns.visit(layers[a].x[i], b, layers[b].x, [&](std::uint32_t j, const Vec<D>& xij, double) {
+          EXPECT_NEAR((shortest(layers[a].x[i] - layers[b].x[j]) - xij).norm(), 0.0, 1e-12);
+          EXPECT_TRUE(found.insert(j).second) << "visited twice";
+        });
+        for (std::size_t j = 0; j < layers[b].size(); ++j)
+          if (shortest(layers[a].x[i] - layers[b].x[j]).norm() < support)
+            expected.insert(static_cast<std::uint32_t>(j));
+        ASSERT_EQ(found, expected) << "layer " << a << " -> " << b << ", particle " << i;
+      }
+}
+}  // namespace
+
+TEST(NeighbourSearch, PeriodicAxesSeeAcrossTheSeam2D) {
+  compare_periodic_with_brute_force<2>({true, false});
+  compare_periodic_with_brute_force<2>({true, true});
+}
+TEST(NeighbourSearch, PeriodicAxesSeeAcrossTheSeam3D) {
+  compare_periodic_with_brute_force<3>({false, true, false});
+  compare_periodic_with_brute_force<3>({true, true, true});
+}
+
+TEST(NeighbourSearch, PeriodicWrapBringsPointsIntoThePeriod) {
+  Periodicity<2> p;
+  p.axis = {true, false};
+  p.min = Vec<2>(1.0, 0.0);
+  p.length = Vec<2>(2.0, 0.0);
+  Vec<2> x(3.5, 7.0), y(0.25, -1.0), z(3.0, 0.0);
+  p.wrap(x);
+  p.wrap(y);
+  p.wrap(z);
+  EXPECT_DOUBLE_EQ(x[0], 1.5);
+  EXPECT_DOUBLE_EQ(x[1], 7.0);
+  EXPECT_DOUBLE_EQ(y[0], 2.25);
+  EXPECT_DOUBLE_EQ(z[0], 1.0);
+}
+
+TEST(NeighbourSearch, PeriodShorterThanThreeSupportsIsRefused) {
+  Periodicity<2> p;
+  p.axis = {true, false};
+  p.length = Vec<2>(0.25, 0.0);
+  std::vector<ParticleSet<2>> layers{random_layer<2>(10, 7, 0.2)};
+  NeighbourSearch<2> ns;
+  EXPECT_THROW(ns.rebuild(layers, 0.1, p), std::invalid_argument);
 }

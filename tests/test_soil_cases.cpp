@@ -141,3 +141,24 @@ TEST(SlopeDry, PlasticBandThroughTheToeAtTwentyParticlesPerHeight) {
   EXPECT_GT(toe, 0.01);
   EXPECT_GE(toe, 0.9 * r.results.at("at_factor_of_safety.max_plastic_strain"));
 }
+
+// The infinite slope of REFERENCES 5 (b = 40 deg, phi' = 35 deg, c' = 0, gamma = 18 kN/m^3,
+// z = 1 m) as a periodic strip under tilted gravity, by strength reduction in steps of 0.02: the
+// first factor that fails lies within 0.05 of Lu and Godt's FS (the slope case's band), dry
+// (0.834) and under a suction stress of 3.16 kPa (1.084). Each sweep starts below the reference
+// by a few steps, so that a factor failing there shows as a miss.
+TEST(InfiniteSlope, DryFactorOfSafetyByStrengthReduction) {
+  const auto r = run_soil_case("infinite_slope/infinite_slope.yaml",
+                               {"strength_reduction.factors.from=0.78"}, "infinite_dry");
+  const double fos = r.results.at("factor_of_safety");
+  EXPECT_GT(fos, 0.78 + 1e-9) << "the first factor failed";
+  EXPECT_NEAR(fos, 0.834, 0.05);
+}
+
+TEST(InfiniteSlope, SuctionStressRaisesTheFactorOfSafetyAsLuAndGodt) {
+  const auto r = run_soil_case("infinite_slope/infinite_slope_suction.yaml",
+                               {"strength_reduction.factors.from=1.04"}, "infinite_suction");
+  const double fos = r.results.at("factor_of_safety");
+  EXPECT_GT(fos, 1.04 + 1e-9) << "the first factor failed";
+  EXPECT_NEAR(fos, 1.084, 0.05);
+}

@@ -398,6 +398,22 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     const Vec<D> lo = dc.vec<D>("min"), hi = dc.vec<D>("max");
     for (int d = 0; d < D; ++d)
       if (!(hi[d] > lo[d])) dc.fail("max", "must be above min on every axis");
+    for (const std::string& a : dc.words("periodic")) {
+      const int d = a.size() == 1 ? a[0] - 'x' : -1;
+      if (d < 0 || d >= D)
+        dc.fail("periodic", "'" + a + "' is not an axis (x, y" + (D == 3 ? ", z)" : ")"));
+      const double spacings = (hi[d] - lo[d]) / dx;
+      if (std::abs(spacings - std::round(spacings)) > 1e-6)
+        dc.fail("periodic", "the period max - min along " + a +
+                                " must be a whole number of particle spacings dx (it is " +
+                                std::to_string(spacings) + ")");
+      if (hi[d] - lo[d] < 3.0 * kernel_support(world.kernel))
+        dc.fail("periodic", "the period along " + a + " must be at least three kernel supports (" +
+                                std::to_string(3.0 * kernel_support(world.kernel)) + " m)");
+      world.periodic.axis[d] = true;
+      world.periodic.min[d] = lo[d];
+      world.periodic.length[d] = hi[d] - lo[d];
+    }
     dc.done();
     sim.control.check_domain = true;
     sim.control.domain_min.assign(lo.data(), lo.data() + D);
@@ -680,10 +696,13 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
     for (const auto& L : world.layers)
       for (std::size_t i = 0; i < L.size(); ++i)
         for (int d = 0; d < D; ++d)
-          if (L.x[i][d] < sim.control.domain_min[d] || L.x[i][d] > sim.control.domain_max[d]) {
+          if (L.x[i][d] < sim.control.domain_min[d] || L.x[i][d] > sim.control.domain_max[d] ||
+              (world.periodic.axis[d] && L.x[i][d] >= sim.control.domain_max[d])) {
             std::ostringstream os;
             os << "layer '" << L.name() << "' has a particle at (" << L.x[i].transpose()
-               << ") outside the domain; enlarge domain or move the geometry";
+               << ") outside the domain"
+               << (world.periodic.axis[d] ? " (its periodic axis takes [min, max))" : "")
+               << "; enlarge domain or move the geometry";
             root.fail("domain", os.str());
           }
 

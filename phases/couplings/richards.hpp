@@ -62,7 +62,8 @@ struct RichardsParameters {
   double specific_storage = 0.0;         // S_s, 1/m, where psi > 0
   double unit_weight = 9810.0;           // gamma_w, Pa per metre of head, for the pore pressure
   double water_density = 1000.0;         // rho_w, kg/m^3, the pore water's weight on the soil
-  bool rigid_soil = true;  // a deforming soil takes Bishop's pore pressure and the water's weight
+  bool rigid_soil = true;   // a deforming soil takes Bishop's pore pressure and the water's weight
+  double initial_k0 = NAN;  // the soil's K0 where it started geostatic from its dry weight
 };
 
 template <int D>
@@ -92,6 +93,7 @@ class RichardsCoupling final : public Component<D> {
       soil.add_scalar(f);
     if (ponding())
       for (const auto& f : {kPonded, kRunoff, kRunoffRate}) soil.add_scalar(f);
+    if (!p_.rigid_soil) soil.add_scalar(kCarriedWaterDensity);
     for (auto* w : walls) {
       w->add_scalar(kTotalHead);
       w->add_scalar("hydraulic_conductivity");
@@ -110,6 +112,7 @@ class RichardsCoupling final : public Component<D> {
     }
     hold(w);
     derived(w);
+    if (!p_.rigid_soil) initial_stress(w);
   }
 
   std::vector<Stage<D>> stages(const World<D>& w) override {
@@ -220,9 +223,17 @@ class RichardsCoupling final : public Component<D> {
     const double g = w.gravity.norm();
     return g > 0.0 ? -w.gravity.dot(x) / g : 0.0;
   }
-  // The height of an initial profile: the elevation, or the last axis without gravity.
+  // The height of an initial profile: the elevation, or the last axis without gravity. Along a
+  // periodic axis the elevation does not count: on an infinite slope (a periodic strip under
+  // tilted gravity) a profile runs normal to the slope, the same in every column.
   static double height(const World<D>& w, const Vec<D>& x) {
-    return w.gravity.norm() > 0.0 ? elevation(w, x) : x[D - 1];
+    const double g = w.gravity.norm();
+    if (!(g > 0.0)) return x[D - 1];
+    if (!w.periodic.any()) return elevation(w, x);
+    double h = 0.0;
+    for (int d = 0; d < D; ++d)
+      if (!w.periodic.axis[d]) h -= w.gravity[d] * x[d];
+    return h / g;
   }
   // Saturated above the air-entry head -h_e (0 but for a law with an air entry), where the
   // storage S_s sets the pressure head: theta = n + S_s (psi + h_e).
@@ -315,6 +326,10 @@ class RichardsCoupling final : public Component<D> {
       pore[i] = p_.unit_weight * psi[i];
       mean_pore[i] = mean_pore_pressure(psi[i]);
     }
+    if (p_.rigid_soil) return;
+    const auto& theta = L.scalar(kWaterContent);
+    auto& carried = L.scalar(kCarriedWaterDensity);
+    for (std::size_t i = 0; i < L.size(); ++i) carried[i] = p_.water_density * theta[i];
   }
 
   // A wall particle's head and conductivity: those of the soil particle at its mirror image in
@@ -349,8 +364,8 @@ class RichardsCoupling final : public Component<D> {
       const auto i = static_cast<std::size_t>(ii);
       const Vec<D> image = W.x[i] + 2.0 * behind[i] * normal[i];
       auto [found, nearest] = nearest_particle(w, soil_, image, [](std::uint32_t) { return true; });
-      if (nearest > tolerance) {
-        if (nearest < off_lattice) ++misplaced;
+      if (nearest > (p_.rigid_soil ? tolerance : off_lattice)) {
+        if (p_.rigid_soil && nearest < off_lattice) ++misplaced;
         found = S.size();
       }
       if (found == S.size()) {
@@ -488,6 +503,15 @@ class RichardsCoupling final : public Component<D> {
     std::vector<double>& rate;
     const std::vector<double>& source;
     double eta2;
+    // Where a pair meets across a periodic seam, its elevations differ by the period's rise:
+    // the head difference takes the pair's own rise, up . x_ij, instead.
+    const std::vector<Vec<D>>& x;
+    Vec<D> up;
+    bool seams;
+    double head_difference(double hi, double hj, std::size_t i, const Vec<D>& xj,
+                           const Pair<D>& pr) const {
+      return seams ? hi - hj + up.dot(pr.xij - (x[i] - xj)) : hi - hj;
+    }
     Acc initialize(std::size_t) const { return 0.0; }
     void update(std::size_t i, const Acc& acc) const { rate[i] = acc + source[i]; }
   };
@@ -497,7 +521,8 @@ class RichardsCoupling final : public Component<D> {
                   const Pair<D>& pr) const {
       const ParticleSet<D>& o = *s.set;
       acc += o.m[j] / o.rho[j] * (r->conductivity[i] + r->conductivity[j]) *
-             (r->head[i] - r->head[j]) * pr.xij.dot(pr.grad_w) / (pr.r * pr.r + r->eta2);
+             r->head_difference(r->head[i], r->head[j], i, o.x[j], pr) * pr.xij.dot(pr.grad_w) /
+             (pr.r * pr.r + r->eta2);
     }
   };
   struct WallPairs {
@@ -509,7 +534,8 @@ class RichardsCoupling final : public Component<D> {
       const ParticleSet<D>& o = *s.set;
       const double kj = (*wall_conductivity)[j];
       if (kj < 0.0) return;  // no soil particle at its image
-      acc += o.m[j] / o.rho[j] * (r->conductivity[i] + kj) * (r->head[i] - (*wall_head)[j]) *
+      acc += o.m[j] / o.rho[j] * (r->conductivity[i] + kj) *
+             r->head_difference(r->head[i], (*wall_head)[j], i, o.x[j], pr) *
              pr.xij.dot(pr.grad_w) / (pr.r * pr.r + r->eta2);
     }
   };
@@ -544,8 +570,15 @@ class RichardsCoupling final : public Component<D> {
     }
     auto& rate = L.scalar(kWaterContentRate);
     const double h = kernel_h(w.kernel);
-    const Rates dest{L.scalar(kTotalHead), L.scalar("hydraulic_conductivity"), rate, source_,
-                     0.01 * h * h};
+    const double g = w.gravity.norm();
+    const Rates dest{L.scalar(kTotalHead),
+                     L.scalar("hydraulic_conductivity"),
+                     rate,
+                     source_,
+                     0.01 * h * h,
+                     L.x,
+                     g > 0.0 ? Vec<D>(-w.gravity / g) : Vec<D>::Zero(),
+                     w.periodic.any() && g > 0.0};
     SourcesOf<D, SoilPairs> soil{{{soil_, &L}, {&dest}}};
     SourcesOf<D, WallPairs> walls;
     for (std::size_t wl : walls_)
@@ -562,6 +595,45 @@ class RichardsCoupling final : public Component<D> {
     for (std::size_t i = 0; i < L.owned(); ++i) {
       runoff[i] = 0.0;
       if (ponded[i] > 0.0 && rate[i] > 0.0) runoff[i] = rate[i], rate[i] = 0.0;
+    }
+  }
+
+  // A deforming soil's start: its total stress stays what it was placed with, so its effective
+  // stress takes p_bar I (Bishop); and where it started geostatic from its dry weight, the
+  // water in its pores adds its own column's weight, sigma_zz by -w g_n, the horizontal stresses
+  // K0 times that and the shear w g_x (w the water mass per area above the particle, summed
+  // down its column of the lattice).
+  void initial_stress(World<D>& w) {
+    auto& L = w.layers[soil_];
+    auto& stress = L.tensor("stress");
+    const auto& mean_pore = L.scalar(kMeanPorePressure);
+    for (std::size_t i = 0; i < L.owned(); ++i) stress[i] += mean_pore[i] * Mat3::Identity();
+    if (!std::isfinite(p_.initial_k0) || L.owned() == 0) return;
+    const auto& theta = L.scalar(kWaterContent);
+    std::vector<std::pair<std::array<long, 2>, std::size_t>> column(L.owned());
+    for (std::size_t i = 0; i < L.owned(); ++i) {
+      std::array<long, 2> c{0, 0};
+      for (int d = 0; d < D - 1; ++d)
+        c[static_cast<std::size_t>(d)] = std::lround((L.x[i][d] - L.x[0][d]) / w.dx);
+      column[i] = {c, i};
+    }
+    // By column, each from its top down.
+    std::sort(column.begin(), column.end(), [&](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first < b.first : L.x[a.second][D - 1] > L.x[b.second][D - 1];
+    });
+    const double g_normal = -w.gravity[D - 1];
+    double above = 0.0;  // water mass per area above the particle
+    for (std::size_t k = 0; k < column.size(); ++k) {
+      if (k == 0 || column[k].first != column[k - 1].first) above = 0.0;
+      const std::size_t i = column[k].second;
+      const double half = 0.5 * p_.water_density * theta[i] * w.dx;
+      above += half;
+      Mat3 add = Mat3::Identity() * (-p_.initial_k0 * above * g_normal);
+      add(D - 1, D - 1) = -above * g_normal;
+      for (int d = 0; d < D - 1; ++d)
+        if (w.gravity[d] != 0.0) add(d, D - 1) = add(D - 1, d) = above * w.gravity[d];
+      stress[i] += add;
+      above += half;
     }
   }
 

@@ -36,6 +36,7 @@ std::unique_ptr<RichardsCoupling<D>> make_richards_coupling(const Config& c,
   p.water_density = c.number("water_density", 1000.0, Range::positive());
   p.unit_weight = p.water_density * (g > 0.0 ? g : kStandardGravity);
   p.rigid_soil = soil->solid()->rigid();
+  p.initial_k0 = soil->solid()->initial_k0();
   if (!p.rigid_soil) soil->solid()->set_pore_pressure_field(kMeanPorePressure);
   const Config lc = c.child("retention");
   const std::string model = lc.string("model");

@@ -100,24 +100,30 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   bool rigid() const override { return p_.rigid; }
   void set_pore_pressure_field(const std::string& field) override { pore_field_ = field; }
   void set_pore_fluid_density(double rho) override { setup_.pore_fluid_density = rho; }
+  double initial_k0() const override { return setup_.k0_initial ? setup_.k0 : NAN; }
 
   // At the block's velocity and the dry bulk (or partial) density; geostatic when asked:
   // sigma_v = -rho g (H - z), sigma_h = K0 sigma_v (plane strain: zz too), the effective stress
-  // below a water table lighter by the buoyancy (1 - n) rho_w g.
+  // below a water table lighter by the buoyancy (1 - n) rho_w g. With gravity tilted off the
+  // last axis (an infinite slope in its own frame) g is its normal part, and the layer carries
+  // the shear of its downslope part, sigma_xz = rho g_x (H - z).
   void place(World<D>& w, const std::vector<PlacedParticle<D>>& particles) override {
     auto& L = w.layers[layer_];
     L.reserve(L.size() + particles.size());
-    const double g_abs = w.gravity.norm();
+    const double g_normal = -w.gravity[D - 1];
     for (const auto& pt : particles) {
       L.push_back(pt.x, pt.v, setup_.density * std::pow(w.dx, D), setup_.density);
       if (!setup_.k0_initial) continue;
       const double z = pt.x[D - 1], top = pt.top;
-      double sv = -setup_.density * g_abs * (top - z);
+      double sv = -setup_.density * g_normal * (top - z);
       if (setup_.grain_density > 0.0)
-        sv += setup_.density / setup_.grain_density * setup_.pore_fluid_density * g_abs *
+        sv += setup_.density / setup_.grain_density * setup_.pore_fluid_density * g_normal *
               std::max(0.0, std::min(top, setup_.water_table) - z);
       Mat3 s = Mat3::Identity() * setup_.k0 * sv;
       s(D - 1, D - 1) = sv;
+      for (int d = 0; d < D - 1; ++d)
+        if (w.gravity[d] != 0.0)
+          s(d, D - 1) = s(D - 1, d) = setup_.density * w.gravity[d] * (top - z);
       L.tensor("stress").back() = s;
     }
   }
