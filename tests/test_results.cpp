@@ -51,6 +51,27 @@ TEST(Results, ChangeSinceTheStartAtATimeOrAtTheEnd) {
   EXPECT_THROW(make("{name: c, model: change, probe: upper, at: -1}"), ConfigError);
 }
 
+// The first time a probe reaches a value, from below or from above, interpolated and scaled.
+TEST(Results, FirstTimeAProbeReachesAValue) {
+  const ProbeSeries s = two_probes();
+  EXPECT_NEAR(make("{name: f, model: first_time, probe: upper, reaches: 1.55}")->evaluate(s), 0.55,
+              1e-12);
+  EXPECT_NEAR(
+      make("{name: f, model: first_time, probe: upper, reaches: 1.25, scale: 1000}")->evaluate(s),
+      250.0, 1e-9);
+  EXPECT_NEAR(make("{name: f, model: first_time, probe: lower, reaches: 0.5}")->evaluate(s), 0.0,
+              1e-12);  // there at the start
+  ProbeSeries falling = s;
+  for (auto& v : falling.values[0]) v = 3.0 - v;  // 2 .. 1
+  EXPECT_NEAR(make("{name: f, model: first_time, probe: upper, reaches: 1.2}")->evaluate(falling),
+              0.8,
+              1e-12);  // from above
+  EXPECT_TRUE(std::isnan(
+      make("{name: f, model: first_time, probe: upper, reaches: 0.5}")->evaluate(s)));  // above
+  EXPECT_TRUE(
+      std::isnan(make("{name: f, model: first_time, probe: upper, reaches: 3}")->evaluate(s)));
+}
+
 TEST(Results, MeanRefusesWhatItCannotAverage) {
   for (const char* bad :
        {"{name: a, model: mean}", "{name: a, model: mean, probe: upper, of: [upper, lower]}",

@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
 
 #include "core/kernel.hpp"
 #include "tests/case_runner.hpp"
@@ -147,18 +150,54 @@ TEST(SlopeDry, PlasticBandThroughTheToeAtTwentyParticlesPerHeight) {
 // first factor that fails lies within 0.05 of Lu and Godt's FS (the slope case's band), dry
 // (0.834) and under a suction stress of 3.16 kPa (1.084). Each sweep starts below the reference
 // by a few steps, so that a factor failing there shows as a miss.
-TEST(InfiniteSlope, DryFactorOfSafetyByStrengthReduction) {
-  const auto r = run_soil_case("infinite_slope/infinite_slope.yaml",
-                               {"strength_reduction.factors.from=0.78"}, "infinite_dry");
+namespace {
+// The first failing factor of an infinite-slope case swept from `from`, checked against `fos`.
+void expect_infinite_slope_fos(const std::string& file, double from, double fos_reference,
+                               const std::string& tag) {
+  const auto r = run_soil_case("infinite_slope/" + file,
+                               {"strength_reduction.factors.from=" + std::to_string(from)}, tag);
   const double fos = r.results.at("factor_of_safety");
-  EXPECT_GT(fos, 0.78 + 1e-9) << "the first factor failed";
-  EXPECT_NEAR(fos, 0.834, 0.05);
+  EXPECT_GT(fos, from + 1e-9) << "the first factor failed";
+  EXPECT_NEAR(fos, fos_reference, 0.05);
+}
+}  // namespace
+
+TEST(InfiniteSlope, DryFactorOfSafetyByStrengthReduction) {
+  expect_infinite_slope_fos("infinite_slope.yaml", 0.78, 0.834, "infinite_dry");
 }
 
 TEST(InfiniteSlope, SuctionStressRaisesTheFactorOfSafetyAsLuAndGodt) {
-  const auto r = run_soil_case("infinite_slope/infinite_slope_suction.yaml",
-                               {"strength_reduction.factors.from=1.04"}, "infinite_suction");
-  const double fos = r.results.at("factor_of_safety");
-  EXPECT_GT(fos, 1.04 + 1e-9) << "the first factor failed";
-  EXPECT_NEAR(fos, 1.084, 0.05);
+  expect_infinite_slope_fos("infinite_slope_suction.yaml", 1.04, 1.084, "infinite_suction");
+}
+
+// Rain on the infinite slope under suction (cases/infinite_slope/infinite_slope_rain.yaml): the
+// slope starts to slide (its surface gauge 2 mm down the slope) within 5 % of the time at which
+// Lu and Godt's FS, from the run's own suction stress at the base row and weight above it,
+// crosses 1 (REFERENCES 5: the simulated slope must start to slide when FS crosses 1); it starts
+// above 1.3. The run ends at 5.6 h of rain, past the slide (about 4.9 h).
+TEST(InfiniteSlope, RainSlidesTheSlopeWhenItsFactorOfSafetyCrossesOne) {
+  const auto r =
+      run_soil_case("infinite_slope/infinite_slope_rain.yaml", {"time.end=20.2"}, "infinite_rain");
+  const auto& s = r.report.series;
+  const double rad = std::numbers::pi / 180.0, tan_phi = std::tan(35.0 * rad), b = 40.0 * rad;
+  const double dry_mass = 1434.86 * 0.76604;  // kg per m^2 of the slope, above the base
+  std::vector<double> fos;
+  for (std::size_t k = 0; k < s.t.size(); ++k) {
+    const double mass = dry_mass + 1000.0 * s.of("stored_water")[k];
+    fos.push_back(tan_phi / std::tan(b) -
+                  s.of("base_mean_pore_pressure")[k] * tan_phi / (mass * 9.81 * std::sin(b)));
+  }
+  ASSERT_GT(fos.front(), 1.3);
+  // The first time a series reaches a value, linear between samples (NaN if never).
+  auto first = [&](const std::vector<double>& v, double value, double sign) {
+    for (std::size_t k = 1; k < v.size(); ++k)
+      if (sign * (v[k] - value) >= 0.0)
+        return s.t[k - 1] + (value - v[k - 1]) / (v[k] - v[k - 1]) * (s.t[k] - s.t[k - 1]);
+    return std::nan("");
+  };
+  const double t_fos = first(fos, 1.0, -1.0),
+               t_slide = first(s.of("surface_displacement"), 0.002, 1.0);
+  ASSERT_TRUE(std::isfinite(t_fos));
+  ASSERT_TRUE(std::isfinite(t_slide)) << "the slope did not slide";
+  EXPECT_NEAR(t_slide, t_fos, 0.05 * t_fos);
 }

@@ -167,6 +167,31 @@ class ValueChange final : public Result {
   double at_, scale_;
 };
 
+// The first time a probe reaches a value (from below when it starts below it, from above
+// otherwise), linear between samples, times a scale (a time-scaled run's real time); NaN when
+// it never does (a slope's time to failure: its gauge's displacement reaching a criterion).
+class FirstTime final : public Result {
+ public:
+  FirstTime(std::string n, std::string p, double value, double scale)
+      : Result(std::move(n)), p_(p), value_(value), scale_(scale) {}
+  double evaluate(const ProbeSeries& s) const override {
+    const auto& v = s.of(p_);
+    if (v.empty()) return NAN;
+    const double sign = v.front() < value_ ? 1.0 : -1.0;
+    if (sign * (v.front() - value_) >= 0.0) return scale_ * s.t.front();
+    for (std::size_t k = 1; k < v.size(); ++k)
+      if (sign * (v[k] - value_) >= 0.0) {
+        const double f = (value_ - v[k - 1]) / (v[k] - v[k - 1]);
+        return scale_ * (s.t[k - 1] + f * (s.t[k] - s.t[k - 1]));
+      }
+    return NAN;
+  }
+
+ private:
+  std::string p_;
+  double value_, scale_;
+};
+
 // Time mean of a probe, or of the difference of two, over from <= t <= to, times a scale (the
 // steady flux through a permeameter; the head lost between two piezometers over their distance).
 class TimeMean final : public Result {
@@ -267,6 +292,19 @@ void register_results(ResultRegistry& r) {
        {"at", "s", NAN, 0.0, 1e300, "at this time", false, "the end"},
        {"scale", "-", 1.0, -1e300, 1e300, "the change times this (100: m to cm)"}},
       "value of a probe at a time minus its first value, times scale");
+  r.add(
+      "first_time",
+      [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
+        const auto [n, p] = one_probe(c, probes);
+        const double value = c.number("reaches");
+        const double scale = c.number("scale", 1.0, geosph::Range::positive());
+        c.done();
+        return std::make_unique<FirstTime>(n, p, value, scale);
+      },
+      {ParamSpec::word("probe", "the probe"),
+       {"reaches", "-", NAN, -1e300, 1e300, "the value (in the probe's unit)"},
+       {"scale", "-", 1.0, 0.0, 1e300, "the time times this (a time-scaled run's factor)", true}},
+      "first time a probe reaches a value, times scale; NaN (null) if it never does");
   r.add(
       "maximum",
       [](const Config& c, const std::vector<std::string>& probes) -> std::unique_ptr<Result> {
