@@ -201,3 +201,24 @@ TEST(InfiniteSlope, RainSlidesTheSlopeWhenItsFactorOfSafetyCrossesOne) {
   ASSERT_TRUE(std::isfinite(t_slide)) << "the slope did not slide";
   EXPECT_NEAR(t_slide, t_fos, 0.05 * t_fos);
 }
+
+// A water table rising from the infinite slope's base (cases/infinite_slope/
+// infinite_slope_water_table.yaml; REFERENCES 5): FS = (1 - r gamma_w / gamma) tan(phi') / tan(b)
+// crosses 1 at r = 0.358, 3.58 h into the rise (r = t / 10 h); the slope must start to slide
+// then: its surface gauge 2 mm down the slope within 5 % of that time. The run stops at 4.5 h.
+TEST(InfiniteSlope, RisingWaterTableSlidesTheSlopeWhenItsFactorOfSafetyCrossesOne) {
+  const auto r = run_soil_case("infinite_slope/infinite_slope_water_table.yaml", {"time.end=16.2"},
+                               "infinite_water_table");
+  const auto& s = r.report.series;
+  const double rad = std::numbers::pi / 180.0;
+  const double fos_dry = std::tan(35.0 * rad) / std::tan(30.0 * rad);
+  const double r_critical = (1.0 - 1.0 / fos_dry) * 20.0 / 9.81;
+  const double t_fos = r_critical * 36.0;  // s of the run: r = t / 36 s at the time scale
+  const auto& u = s.of("surface_displacement");
+  double t_slide = std::nan("");
+  for (std::size_t k = 1; k < u.size() && std::isnan(t_slide); ++k)
+    if (u[k] >= 0.002)
+      t_slide = s.t[k - 1] + (0.002 - u[k - 1]) / (u[k] - u[k - 1]) * (s.t[k] - s.t[k - 1]);
+  ASSERT_TRUE(std::isfinite(t_slide)) << "the slope did not slide";
+  EXPECT_NEAR(t_slide, t_fos, 0.05 * t_fos);
+}
