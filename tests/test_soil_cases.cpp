@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/kernel.hpp"
+#include "core/run/results.hpp"
 #include "tests/case_runner.hpp"
 
 using namespace geosph;
@@ -188,15 +189,8 @@ TEST(InfiniteSlope, RainSlidesTheSlopeWhenItsFactorOfSafetyCrossesOne) {
                   s.of("base_mean_pore_pressure")[k] * tan_phi / (mass * 9.81 * std::sin(b)));
   }
   ASSERT_GT(fos.front(), 1.3);
-  // The first time a series reaches a value, linear between samples (NaN if never).
-  auto first = [&](const std::vector<double>& v, double value, double sign) {
-    for (std::size_t k = 1; k < v.size(); ++k)
-      if (sign * (v[k] - value) >= 0.0)
-        return s.t[k - 1] + (value - v[k - 1]) / (v[k] - v[k - 1]) * (s.t[k] - s.t[k - 1]);
-    return std::nan("");
-  };
-  const double t_fos = first(fos, 1.0, -1.0),
-               t_slide = first(s.of("surface_displacement"), 0.002, 1.0);
+  const double t_fos = first_time_reaching(s.t, fos, 1.0);
+  const double t_slide = first_time_reaching(s.t, s.of("surface_displacement"), 0.002);
   ASSERT_TRUE(std::isfinite(t_fos));
   ASSERT_TRUE(std::isfinite(t_slide)) << "the slope did not slide";
   EXPECT_NEAR(t_slide, t_fos, 0.05 * t_fos);
@@ -214,11 +208,7 @@ TEST(InfiniteSlope, RisingWaterTableSlidesTheSlopeWhenItsFactorOfSafetyCrossesOn
   const double fos_dry = std::tan(35.0 * rad) / std::tan(30.0 * rad);
   const double r_critical = (1.0 - 1.0 / fos_dry) * 20.0 / 9.81;
   const double t_fos = r_critical * 36.0;  // s of the run: r = t / 36 s at the time scale
-  const auto& u = s.of("surface_displacement");
-  double t_slide = std::nan("");
-  for (std::size_t k = 1; k < u.size() && std::isnan(t_slide); ++k)
-    if (u[k] >= 0.002)
-      t_slide = s.t[k - 1] + (0.002 - u[k - 1]) / (u[k] - u[k - 1]) * (s.t[k] - s.t[k - 1]);
+  const double t_slide = first_time_reaching(s.t, s.of("surface_displacement"), 0.002);
   ASSERT_TRUE(std::isfinite(t_slide)) << "the slope did not slide";
   EXPECT_NEAR(t_slide, t_fos, 0.05 * t_fos);
 }

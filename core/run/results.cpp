@@ -35,6 +35,19 @@ ProbeSeries read_probe_series(const std::string& file) {
   return series;
 }
 
+double first_time_reaching(const std::vector<double>& t, const std::vector<double>& v,
+                           double value) {
+  if (v.empty()) return NAN;
+  const double sign = v.front() < value ? 1.0 : -1.0;
+  if (sign * (v.front() - value) >= 0.0) return t.front();
+  for (std::size_t k = 1; k < v.size(); ++k)
+    if (sign * (v[k] - value) >= 0.0) {
+      const double f = (value - v[k - 1]) / (v[k] - v[k - 1]);
+      return t[k - 1] + f * (t[k] - t[k - 1]);
+    }
+  return NAN;
+}
+
 namespace {
 
 std::string probe_name(const Config& c, const std::string& key,
@@ -167,24 +180,14 @@ class ValueChange final : public Result {
   double at_, scale_;
 };
 
-// The first time a probe reaches a value (from below when it starts below it, from above
-// otherwise), linear between samples, times a scale (a time-scaled run's real time); NaN when
-// it never does (a slope's time to failure: its gauge's displacement reaching a criterion).
+// The first time a probe reaches a value (first_time_reaching), times a scale (a time-scaled
+// run's real time): a slope's time to failure, its gauge's displacement reaching a criterion.
 class FirstTime final : public Result {
  public:
   FirstTime(std::string n, std::string p, double value, double scale)
       : Result(std::move(n)), p_(p), value_(value), scale_(scale) {}
   double evaluate(const ProbeSeries& s) const override {
-    const auto& v = s.of(p_);
-    if (v.empty()) return NAN;
-    const double sign = v.front() < value_ ? 1.0 : -1.0;
-    if (sign * (v.front() - value_) >= 0.0) return scale_ * s.t.front();
-    for (std::size_t k = 1; k < v.size(); ++k)
-      if (sign * (v[k] - value_) >= 0.0) {
-        const double f = (value_ - v[k - 1]) / (v[k] - v[k - 1]);
-        return scale_ * (s.t[k - 1] + f * (s.t[k] - s.t[k - 1]));
-      }
-    return NAN;
+    return scale_ * first_time_reaching(s.t, s.of(p_), value_);
   }
 
  private:

@@ -44,6 +44,12 @@ std::vector<double> csv_numbers(const std::string& line);
 // stopped while it wrote one leaves it short).
 ProbeSeries read_probe_series(const std::string& file);
 
+// The first time a series v(t) reaches `value` from where it starts (from below when it starts
+// below, from above otherwise), linear between samples: t's first where it starts there, NaN
+// where it never does.
+double first_time_reaching(const std::vector<double>& t, const std::vector<double>& v,
+                           double value);
+
 class Result {
  public:
   explicit Result(std::string name) : name_(std::move(name)) {}

@@ -554,11 +554,7 @@ class RichardsCoupling final : public Component<D> {
         if (!z.contains(L.x[i]) || held(L.x[i])) continue;
         volume += L.m[i] / L.rho[i];
         if (!origin) origin = &L.x[i];
-        std::array<long, 2> cell{0, 0};
-        for (int d = 0, k = 0; d < D; ++d)
-          if (d != up)
-            cell[static_cast<std::size_t>(k++)] = std::lround((L.x[i][d] - (*origin)[d]) / w.dx);
-        columns_.push_back(cell);
+        columns_.push_back(column_of(L.x[i], *origin, w.dx, up));
       }
       if (volume <= 0.0) continue;
       std::sort(columns_.begin(), columns_.end());
@@ -611,12 +607,8 @@ class RichardsCoupling final : public Component<D> {
     if (!std::isfinite(p_.initial_k0) || L.owned() == 0) return;
     const auto& theta = L.scalar(kWaterContent);
     std::vector<std::pair<std::array<long, 2>, std::size_t>> column(L.owned());
-    for (std::size_t i = 0; i < L.owned(); ++i) {
-      std::array<long, 2> c{0, 0};
-      for (int d = 0; d < D - 1; ++d)
-        c[static_cast<std::size_t>(d)] = std::lround((L.x[i][d] - L.x[0][d]) / w.dx);
-      column[i] = {c, i};
-    }
+    for (std::size_t i = 0; i < L.owned(); ++i)
+      column[i] = {column_of(L.x[i], L.x[0], w.dx, D - 1), i};
     // By column, each from its top down.
     std::sort(column.begin(), column.end(), [&](const auto& a, const auto& b) {
       return a.first != b.first ? a.first < b.first : L.x[a.second][D - 1] > L.x[b.second][D - 1];
@@ -635,6 +627,14 @@ class RichardsCoupling final : public Component<D> {
       stress[i] += add;
       above += half;
     }
+  }
+
+  // The lattice column of a point, counted in spacings from `origin` along the axes but `up`.
+  static std::array<long, 2> column_of(const Vec<D>& x, const Vec<D>& origin, double dx, int up) {
+    std::array<long, 2> cell{0, 0};
+    for (int d = 0, k = 0; d < D; ++d)
+      if (d != up) cell[static_cast<std::size_t>(k++)] = std::lround((x[d] - origin[d]) / dx);
+    return cell;
   }
 
   // The axis nearest to gravity (the last where there is none): the vertical of an inflow zone.
