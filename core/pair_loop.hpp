@@ -13,6 +13,20 @@
 #include "core/kernel.hpp"
 #include "core/neighbours.hpp"
 
+// A pair function marked GEOSPH_FLATTEN has its callees inlined into it (speed); not under the
+// sanitizers, where the inlined bodies only lengthen the instrumented build (phases/register.cpp:
+// 98 s against 79 s at -O1 with ASan and UBSan).
+#if defined(__SANITIZE_ADDRESS__)
+#define GEOSPH_FLATTEN
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GEOSPH_FLATTEN
+#endif
+#endif
+#ifndef GEOSPH_FLATTEN
+#define GEOSPH_FLATTEN [[gnu::flatten]]
+#endif
+
 namespace geosph {
 
 template <int D>

@@ -24,8 +24,8 @@ using testing_support::read_text;
 using testing_support::sheet_pile;
 
 namespace {
-const std::vector<std::string> coarse = {"particles.dx=0.04", "output.frame_interval=0.1",
-                                         "output.checkpoint_interval=0.2",
+const std::vector<std::string> coarse = {"particles.dx=0.04", "output.frame_interval=0.05",
+                                         "output.checkpoint_interval=0.1",
                                          "output.checkpoints_kept=10"};
 
 World<2> load(const fs::path& checkpoint, const std::string& file = sheet_pile,
@@ -52,13 +52,13 @@ TEST(Restart, ContinuesBitForBitAndKeepsTheOutputs) {
   const std::string b = (fs::path(testing::TempDir()) / "geosph_restart_b").string();
   fs::remove_all(a);
   fs::remove_all(b);
-  const auto full = run_sheet_pile(a, 0.6);
+  const auto full = run_sheet_pile(a, 0.3);
   const auto cps = checkpoints_in(a);
   ASSERT_GE(cps.size(), 3u);
   // Restart from the first interval checkpoint, in a copy of the output folder.
   fs::copy(a, b, fs::copy_options::recursive);
   const auto resumed =
-      run_sheet_pile(b, 0.6, (fs::path(b) / "checkpoints" / cps.front().filename()).string());
+      run_sheet_pile(b, 0.3, (fs::path(b) / "checkpoints" / cps.front().filename()).string());
   expect_same_state(load(cps.back()), load(checkpoints_in(b).back()));
   EXPECT_EQ(full.report.steps, resumed.report.steps);
   EXPECT_LT(resumed.report.steps_this_run, full.report.steps_this_run);
@@ -183,7 +183,7 @@ void set_attribute(hid_t obj, const char* name, double v) {
 }
 std::string restart_error(const std::string& out, const fs::path& cp) {
   try {
-    run_sheet_pile(out, 0.4, cp.string());
+    run_sheet_pile(out, 0.2, cp.string());
   } catch (const std::exception& e) {
     return e.what();
   }
@@ -197,9 +197,9 @@ std::string restart_error(const std::string& out, const fs::path& cp) {
 TEST(Restart, DamagedOrForeignCheckpointsAreRefusedSayingWhatIsWrong) {
   const std::string a = (fs::path(testing::TempDir()) / "geosph_restart_checked").string();
   fs::remove_all(a);
-  run_sheet_pile(a, 0.2);
+  run_sheet_pile(a, 0.1);
   const fs::path cp = checkpoints_in(a).front();
-  EXPECT_NO_THROW(run_sheet_pile(a, 0.4, cp.string()));  // longer than the checkpoint's run: fine
+  EXPECT_NO_THROW(run_sheet_pile(a, 0.2, cp.string()));  // longer than the checkpoint's run: fine
 
   const fs::path halo =
       damaged(cp, "halo", [](hid_t, hid_t g) { set_attribute(g, "halo_count", 1e12); });
@@ -252,7 +252,7 @@ TEST(Restart, DamagedOrForeignCheckpointsAreRefusedSayingWhatIsWrong) {
   CaseRequest rq;
   rq.file = sheet_pile;
   rq.overrides = coarse;
-  rq.overrides.insert(rq.overrides.end(), {"time.end=0.4", "phases.water.viscosity.alpha=0.07"});
+  rq.overrides.insert(rq.overrides.end(), {"time.end=0.2", "phases.water.viscosity.alpha=0.07"});
   rq.out_dir = a;
   rq.quiet = true;
   rq.overwrite = true;  // the folder of an earlier test run
@@ -284,7 +284,7 @@ TEST(Restart, FailedWriteStopsTheRunAndItContinuesFromTheLastCheckpoint) {
   fs::create_symlink("/dev/full", trap);
   std::string message;
   try {
-    run_sheet_pile(a, 0.6);
+    run_sheet_pile(a, 0.3);
   } catch (const WriteError& e) {
     message = e.what();
   }
@@ -298,8 +298,8 @@ TEST(Restart, FailedWriteStopsTheRunAndItContinuesFromTheLastCheckpoint) {
   EXPECT_FALSE(fs::exists(fs::path(a) / "sheet_pile_water_00003.vtp"));
   EXPECT_FALSE(fs::exists(fs::path(a) / "summary.json"));
   EXPECT_FALSE(fs::is_symlink(trap));  // the partial file is removed, not renamed into place
-  run_sheet_pile(a, 0.6, last);
-  run_sheet_pile(whole, 0.6);
+  run_sheet_pile(a, 0.3, last);
+  run_sheet_pile(whole, 0.3);
   EXPECT_EQ(read_text(fs::path(a) / "probes.csv"), read_text(fs::path(whole) / "probes.csv"));
   expect_same_state(load(checkpoints_in(whole).back()), load(checkpoints_in(a).back()));
 }
@@ -313,7 +313,7 @@ TEST(Restart, KilledRunRestartsFromItsLastCheckpoint) {
   std::string args = " --quiet --threads 2";
   for (const auto& o : coarse) args += " --set " + o;
   args +=
-      " --set time.end=0.6 --set output.checkpoint_interval=0.05 --set output.frame_interval=0.02";
+      " --set time.end=0.5 --set output.checkpoint_interval=0.05 --set output.frame_interval=0.02";
   // Kill -9 while it writes frames and checkpoints.
   // Waits for a few checkpoints, then kills the run wherever it is.
   const std::string script =

@@ -153,8 +153,9 @@ walls:
   EXPECT_LT(largest, 1e-6);
 }
 
-// The same law in 3D: the block 0.05 m wide at dx = 0.005 (-1.2 %; -3.1 % at dx = 0.01, -2.3 %
-// 0.02 m wide: its free sides).
+// The same law in 3D: the block 0.05 m wide at dx = 0.005, fitted over 0.1 s of sliding on a
+// wall just long enough for it (3.4067 m/s^2 against 3.4070; 3.4068 fitted over 0.15 s on a
+// wall 0.3 m long).
 TEST(SoilWall, FrictionalBlockSlidesAtTheCoulombAccelerationIn3D) {
   const double beta = 30.0, b = rad(beta);
   const std::string text = "name: block3d\nparticles: {dx: 0.005}\ngravity: [" +
@@ -169,11 +170,11 @@ phases:
 walls:
   - {name: base, holds: [soil], slip: frictional, friction_angle: )" +
                            std::to_string(kWallFriction) + R"(,
-     block: {min: [-0.02, -0.015, -0.015], max: [0.3, 0.065, 0.0], normal: [0, 0, 1]}}
+     block: {min: [-0.02, -0.015, -0.015], max: [0.2, 0.065, 0.0], normal: [0, 0, 1]}}
 )";
   auto cs = build_case<3>(Config::load_string(text, "block3d.yaml"), builtin_registries<3>());
   cs->sim.initialize();
-  const double a = sliding_acceleration(*cs, 0.05, 0.2);
+  const double a = sliding_acceleration(*cs, 0.05, 0.15);
   const double expected = kG * (std::sin(b) - std::cos(b) * std::tan(rad(kWallFriction)));
   std::printf("3D, beta 30 deg: %.4f m/s^2 (Coulomb %.4f)\n", a, expected);
   EXPECT_NEAR(a, expected, 0.02 * expected);

@@ -166,3 +166,14 @@ TEST(RepulsiveWall, HoldsStillWater) {
   EXPECT_LT(std::fabs(out.results.at("volume_error")), 0.005);
   EXPECT_GT(out.results.at("level"), 0.9);  // it stands, it did not drain or splash out
 }
+
+// The same walls through the water's first settling onto them, for the sanitizer pass (which
+// leaves the 3 s above to the release pass).
+TEST(RepulsiveWall, HoldsWaterThroughItsFirstSettling) {
+  const auto out = run_water_case(
+      "hydrostatic/hydrostatic.yaml",
+      {"particles.dx=0.05", "time.end=0.3", "walls.0.model=repulsive", "walls.0.strength=50"});
+  EXPECT_EQ(max_between(out.report.series, "escaped", 0.0, 0.3), 0.0);
+  EXPECT_LT(std::fabs(out.results.at("volume_error")), 0.005);
+  EXPECT_GT(out.report.steps, 100u);
+}

@@ -526,8 +526,8 @@ struct SoilPairs {
 
   // Flattened: left to itself GCC kept the pair's 2x2 products as calls (a quarter of the soil's
   // time), and this body as a call of its own per pair (docs/PERFORMANCE.md).
-  [[gnu::flatten]] void interact(typename SoilRates<D>::Acc& acc, std::size_t i, const Source<D>& s,
-                                 std::uint32_t j, const Pair<D>& pr) const {
+  GEOSPH_FLATTEN void interact(typename SoilRates<D>::Acc& acc, std::size_t i, const Source<D>& s,
+                               std::uint32_t j, const Pair<D>& pr) const {
     const ParticleSet<D>& self = r->self;
     const ParticleSet<D>& o = *s.set;
     const MatD stress_j = (*stress)[j].template topLeftCorner<D, D>();
