@@ -67,6 +67,25 @@ TEST(DruckerPrager, ReturnMappingLandsOnTheCone) {
   }
 }
 
+// A dilatant law returns along its flow rule, d sigma = -dl (3 K alpha_psi I + G s / sqrt J2):
+// its deviator keeps its direction and I1 falls 9 K alpha_psi / G times as fast as sqrt(J2)
+// (with psi = 0 I1 stays, as the case above checks).
+TEST(DruckerPrager, DilatantReturnFollowsTheFlowRule) {
+  const DruckerPrager m(10e6, 0.3, 0.0, 60.0, 60.0,
+                        DruckerPrager::Matching::mohr_coulomb_plane_strain);
+  Mat3 s;
+  s << -100e3, 80e3, 0, 80e3, -50e3, 0, 0, 0, -120e3;
+  ASSERT_GT(m.yield(s), 0.0);
+  const Mat3 r = m.corrected(s);
+  EXPECT_NEAR(m.yield(r), 0.0, 1e-9 * sqrt_j2(s));
+  const Mat3 ds = deviator(s), dr = deviator(r);
+  EXPECT_NEAR((dr / sqrt_j2(r) - ds / sqrt_j2(s)).norm(), 0.0, 1e-12);
+  const double k = m.bulk_modulus(), g = m.shear_modulus();
+  EXPECT_NEAR((s.trace() - r.trace()) / (sqrt_j2(s) - sqrt_j2(r)), 9.0 * k * m.alpha_psi() / g,
+              1e-9);
+  EXPECT_LT(r.trace(), s.trace());  // the dilatant return adds compression
+}
+
 TEST(DruckerPrager, TensionBranchLandsOnTheApex) {
   const auto m = law();
   Mat3 s = Mat3::Identity() * 200e3;  // far beyond the apex I1 = k_c / alpha_phi
@@ -78,6 +97,21 @@ TEST(DruckerPrager, TensionBranchLandsOnTheApex) {
   const auto tresca = law(20e3, 0, 0);
   const Mat3 t = tresca.corrected(s);
   EXPECT_NEAR(sqrt_j2(t), tresca.k_c(), 1e-6);
+}
+
+// An associated law stays associated when its strength is raised (a factor below 1) as when it
+// is lowered; a non-associated one keeps its psi, at most the reduced phi.
+TEST(DruckerPrager, StrengthReductionKeepsAnAssociatedLawAssociated) {
+  for (double factor : {0.5, 0.8, 1.0, 1.4}) {
+    const auto a = law(10e3, 35, 35).strength_reduced(factor);
+    const auto* dp = dynamic_cast<const DruckerPrager*>(a.get());
+    ASSERT_NE(dp, nullptr);
+    EXPECT_NEAR(dp->alpha_psi(), dp->alpha_phi(), 1e-14) << factor;
+  }
+  const auto reduced = law(10e3, 35, 10).strength_reduced(0.5);
+  const auto* kept = dynamic_cast<const DruckerPrager*>(reduced.get());
+  ASSERT_NE(kept, nullptr);
+  EXPECT_NEAR(kept->alpha_psi(), law(10e3, 35, 10).alpha_psi(), 1e-15);
 }
 
 TEST(DruckerPrager, ElasticInsideTheCone) {

@@ -105,7 +105,7 @@ TEST(RainfallSlope, AShortRunWritesTheAppsResults) {
 // a factor; release pass only):
 // dry and saturated within 0.05 of Lu and Godt's FS (0.834 and (1 - gamma_w / gamma) 0.834 =
 // 0.379 with the water table at the surface; REFERENCES 5), each a factor that held first, and
-// the rain run's row. 0.82 and 0.34 measured.
+// the rain run's row. 0.86 and 0.40 measured (0.84 and 0.40 at the case's 4 s a factor).
 TEST(RainfallSlope, StatesSideBySideAgainstLuAndGodt) {
   CaseRequest rq;
   rq.file = kRain;

@@ -75,10 +75,10 @@ rainfall_slope:
   wetting_front: wetting_front
   states:  # --states dry,saturated,unsaturated: the same strip dry and saturated by strength reduction
     duration: 4.0  # s of run per factor
-    # Both with psi = 0 (non-associated, as Griffiths and Lane's reduction): at factors below 1
-    # the associated law dilates at the strength-increased angle (64 deg for the saturated strip)
-    # and the saturated strip creeps from its first factor.
-    dry: {factors: {from: 0.70, to: 1.2, step: 0.02}, set: ["phases.0.law.dilatancy_angle=0"]}
+    # The case's associated law (Lu and Godt's limit equilibrium is its limit load; with psi = 0
+    # the strip's factor follows its K0 start); 1 mm over the last second, as infinite_slope.yaml.
+    growth_limit: 0.001
+    dry: {factors: {from: 0.70, to: 1.2, step: 0.02}}
     saturated:
       # slope-parallel seepage with the water table at the surface: psi = z cos^2 b below it, the
       # layer's height normal to the slope times cos b (0.58682 m) less the height
@@ -86,4 +86,4 @@ rainfall_slope:
       factors: {from: 0.30, to: 1.0, step: 0.02}
       # K0 = 4: at K0 = 2 the saturated start has a principal effective stress in tension at the
       # base (the shear is 1.84 times the normal effective stress) and the strip is unstable
-      set: ["phases.0.initial_stress.k0=4", "phases.0.law.dilatancy_angle=0"]
+      set: ["phases.0.initial_stress.k0=4"]

@@ -57,4 +57,6 @@ probes:
 strength_reduction:
   factors: {from: 0.90, to: 2.0, step: 0.02}
   probe: surface_displacement
-  growth_limit: 0.01  # m over the last quarter of the run
+  # m over the last quarter of the run: damped all through, a strip past its limit creeps at a
+  # steady rate (1.5 mm/s at 0.84 dry) that a 10 mm limit took for standing (0.88 dry)
+  growth_limit: 0.001

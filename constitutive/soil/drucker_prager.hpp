@@ -1,7 +1,7 @@
 // Drucker-Prager elastic-perfectly-plastic soil (REFERENCES.md section 3), plane strain:
 // f = sqrt(J2) + alpha_phi I1 - k_c, potential g = sqrt(J2) + alpha_psi I1 (dilatancy psi),
 // constants matched to Mohr-Coulomb at plane-strain failure (default) or the seed paper's
-// (exact only for psi = phi). After each update: tension cracking, then stress scaling.
+// (exact only for psi = phi). After each update: tension cracking, then a return to the cone.
 #pragma once
 
 #include <algorithm>
@@ -56,12 +56,16 @@ class DruckerPrager final : public SoilModel {
   std::vector<std::pair<std::string, double>> strength() const override {
     return {{"cohesion", cohesion_}, {"friction_angle", friction_deg_}};
   }
-  // c / F and atan(tan(phi) / F); the dilatancy angle stays, at most the reduced phi.
+  // c / F and atan(tan(phi) / F); the dilatancy angle stays, at most the reduced phi, but an
+  // associated law stays associated at any factor: below 1 a kept psi would make it
+  // non-associated, and a strip held to simple shear (an infinite slope) then fails at Davis's
+  // tan(phi*) = sin(phi) cos(psi) / (1 - sin(phi) sin(psi)), not at the limit-equilibrium factor.
   std::unique_ptr<SoilModel> strength_reduced(double factor) const override {
     const double rad = std::numbers::pi / 180.0;
     const double phi = std::atan(std::tan(friction_deg_ * rad) / factor) / rad;
-    return std::make_unique<DruckerPrager>(young_, poisson_, cohesion_ / factor, phi,
-                                           std::min(dilatancy_deg_, phi), matching_);
+    const double psi = dilatancy_deg_ >= friction_deg_ ? phi : std::min(dilatancy_deg_, phi);
+    return std::make_unique<DruckerPrager>(young_, poisson_, cohesion_ / factor, phi, psi,
+                                           matching_);
   }
   double bulk_modulus() const override { return k_; }
   double shear_modulus() const override { return g_; }
@@ -103,19 +107,28 @@ class DruckerPrager final : public SoilModel {
     return l > 0.0 ? l : 0.0;
   }
 
-  // Tension cracking (I1 back to the apex k_c / alpha_phi), then scaling back to the cone.
+  // Tension cracking (I1 back to the apex k_c / alpha_phi), then back to the cone along the flow
+  // rule: sigma - dl (3 K alpha_psi I + G s / sqrt J2), along which f falls linearly, so dl =
+  // f / (G + 9 K alpha_phi alpha_psi); with psi = 0 that scales the deviator at a fixed I1, and a
+  // return past the apex ends on it. (Scaling at a fixed I1 whatever psi, as before, made a
+  // dilatant law flow as a non-dilatant one whenever it drifted: an associated infinite slope at
+  // tan b = 1.84 and phi = 66.8 deg slid at a factor of 1.0 against the limit's 1.27.)
   Mat3 corrected(Mat3 sigma) const {
     const double i1 = sigma.trace();
     if (alpha_phi_ > 0.0 && -alpha_phi_ * i1 + k_c_ < 0.0)
       sigma -= (i1 - k_c_ / alpha_phi_) / 3.0 * Mat3::Identity();
     const double strength = -alpha_phi_ * sigma.trace() + k_c_;
     const double sj2 = sqrt_j2(sigma);
-    if (sj2 > strength && sj2 > 0.0) {
-      const double r = std::max(strength, 0.0) / sj2;
+    if (!(sj2 > strength && sj2 > 0.0)) return sigma;
+    if (alpha_psi_ == 0.0) {
       const double mean = sigma.trace() / 3.0;
-      sigma = r * deviator(sigma) + mean * Mat3::Identity();
+      return std::max(strength, 0.0) / sj2 * deviator(sigma) + mean * Mat3::Identity();
     }
-    return sigma;
+    const double dl = (sj2 - strength) / (g_ + 9.0 * k_ * alpha_phi_ * alpha_psi_);
+    const double r = 1.0 - g_ * dl / sj2;
+    if (r <= 0.0) return k_c_ / (3.0 * alpha_phi_) * Mat3::Identity();
+    const double mean = sigma.trace() / 3.0 - 3.0 * k_ * alpha_psi_ * dl;
+    return r * deviator(sigma) + mean * Mat3::Identity();
   }
 
  private:
