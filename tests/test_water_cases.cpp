@@ -156,24 +156,28 @@ TEST(NarrowLeg, HydrostaticWhereverTheRowsSitAgainstTheWalls) {
   EXPECT_GT(std::fabs(ratio(coarse) - 1.0), 0.03);
 }
 
+namespace {
+// The still-water tank on Monaghan's repulsive walls to `end`: no particle escapes, no volume
+// is lost.
+CaseOutcome on_repulsive_walls(double end) {
+  const auto out = run_water_case("hydrostatic/hydrostatic.yaml",
+                                  {"particles.dx=0.05", "time.end=" + std::to_string(end),
+                                   "walls.0.model=repulsive", "walls.0.strength=50"});
+  EXPECT_EQ(max_between(out.report.series, "escaped", 0.0, end), 0.0);
+  EXPECT_LT(std::fabs(out.results.at("volume_error")), 0.005);
+  return out;
+}
+}  // namespace
+
 // Monaghan (1994) repulsive walls alone hold still water: no particle escapes, no volume lost.
 // (Their pressure field is poor next to the wall: no particles fill the kernel there.)
 TEST(RepulsiveWall, HoldsStillWater) {
-  const auto out = run_water_case(
-      "hydrostatic/hydrostatic.yaml",
-      {"particles.dx=0.05", "time.end=3", "walls.0.model=repulsive", "walls.0.strength=50"});
-  EXPECT_EQ(max_between(out.report.series, "escaped", 0.0, 3.0), 0.0);
-  EXPECT_LT(std::fabs(out.results.at("volume_error")), 0.005);
+  const auto out = on_repulsive_walls(3.0);
   EXPECT_GT(out.results.at("level"), 0.9);  // it stands, it did not drain or splash out
 }
 
 // The same walls through the water's first settling onto them, for the sanitizer pass (which
 // leaves the 3 s above to the release pass).
 TEST(RepulsiveWall, HoldsWaterThroughItsFirstSettling) {
-  const auto out = run_water_case(
-      "hydrostatic/hydrostatic.yaml",
-      {"particles.dx=0.05", "time.end=0.3", "walls.0.model=repulsive", "walls.0.strength=50"});
-  EXPECT_EQ(max_between(out.report.series, "escaped", 0.0, 0.3), 0.0);
-  EXPECT_LT(std::fabs(out.results.at("volume_error")), 0.005);
-  EXPECT_GT(out.report.steps, 100u);
+  EXPECT_GT(on_repulsive_walls(0.3).report.steps, 100u);
 }

@@ -35,9 +35,10 @@ std::string section_layer(const Config& sf, const Config& root, const std::strin
       sf.fail(key, "no " + model + " layer named '" + want + "'");
     return want;
   }
-  if (names.size() != 1)
-    sf.fail_here("name the " + model + " layer (" + key + ": NAME): the case has " +
-                 std::to_string(names.size()));
+  if (names.empty()) sf.fail_here("needs a " + model + " layer (a phase of model " + model + ")");
+  if (names.size() > 1)
+    sf.fail_here("the case has " + std::to_string(names.size()) + " " + model +
+                 " layers; name one: " + key + ": NAME");
   return names.front();
 }
 

@@ -1,12 +1,10 @@
 #include "apps/case/strength_reduction.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <numbers>
-#include <optional>
 #include <sstream>
 
 #include "apps/case/case_builder.hpp"
@@ -32,7 +30,8 @@ StrengthReductionSpec read_strength_reduction(const Config& root) {
   s.growth_limit = sr.number("growth_limit", 0.01, Range::positive());
   s.window = sr.number("window", 0.25, Range::open(0.0, 1.0));
   s.displacement_limit = sr.number("displacement_limit", 1e300, Range::positive());
-  const std::string wanted = sr.has("layer") ? sr.string("layer") : std::string();
+  // The soil layer whose strength is reduced: the one the section names, or the case's only one.
+  s.layer = section_layer(sr, root, "layer", "soil");
   sr.done();
   bool found = false;
   std::vector<std::string> names;
@@ -43,21 +42,6 @@ StrengthReductionSpec read_strength_reduction(const Config& root) {
   if (!found)
     sr.fail("probe",
             "needs the name of a displacement probe of this case ('" + s.probe + "' is not one)");
-  // The soil layer whose strength is reduced: the one the section names, or the case's only one.
-  std::vector<std::string> soils;
-  std::optional<Config> soil_cfg;  // (YAML nodes assign by value: no Config = Config here)
-  for (const auto& p : root.list("phases")) {
-    if (!p.has("model") || p.string("model") != "soil") continue;
-    const std::string name = p.has("name") ? p.string("name") : std::string("soil");
-    soils.push_back(name);
-    if (!soil_cfg && (wanted.empty() || name == wanted)) soil_cfg.emplace(p);
-  }
-  if (soils.empty()) sr.fail_here("strength reduction needs a soil layer (a phase of model soil)");
-  if (wanted.empty() && soils.size() > 1)
-    sr.fail_here("the case has several soil layers; name the one to reduce: layer: NAME");
-  if (!wanted.empty() && std::find(soils.begin(), soils.end(), wanted) == soils.end())
-    sr.fail("layer", "no soil layer named '" + wanted + "'");
-  s.layer = wanted.empty() ? soils.front() : wanted;
   return s;
 }
 

@@ -120,7 +120,7 @@ class DruckerPrager final : public SoilModel {
     const double strength = -alpha_phi_ * sigma.trace() + k_c_;
     const double sj2 = sqrt_j2(sigma);
     if (!(sj2 > strength && sj2 > 0.0)) return sigma;
-    if (alpha_psi_ == 0.0) {
+    if (alpha_psi_ == 0.0) {  // the same return, in the form that keeps psi = 0 runs bit for bit
       const double mean = sigma.trace() / 3.0;
       return std::max(strength, 0.0) / sj2 * deviator(sigma) + mean * Mat3::Identity();
     }
