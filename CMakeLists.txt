@@ -17,7 +17,7 @@ option(GEOSPH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 option(GEOSPH_WERROR "Treat warnings as errors" ON)
 option(GEOSPH_TESTS "Build the GoogleTest suite" ON)
 option(GEOSPH_LONG_TESTS "Build the benchmarks too long for CI (ctest -L long)" OFF)
-option(GEOSPH_FUZZ "Build the libFuzzer target for the case loader (clang)" OFF)
+option(GEOSPH_FUZZ "Build the libFuzzer target for the case loader (clang; implies the sanitizers)" OFF)
 option(GEOSPH_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 option(GEOSPH_MICRO "Build the Google Benchmark micro-benchmarks where libbenchmark is found" ON)
 
@@ -35,8 +35,11 @@ if(GEOSPH_SANITIZE)
   target_compile_options(geosph_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(geosph_warnings INTERFACE -fsanitize=address,undefined)
 endif()
-if(GEOSPH_FUZZ)
-  target_compile_options(geosph_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+if(GEOSPH_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "GEOSPH_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+endif()
+if(GEOSPH_FUZZ AND NOT GEOSPH_SANITIZE)
+  target_compile_options(geosph_warnings INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(geosph_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 if(GEOSPH_NATIVE)
@@ -140,6 +143,17 @@ if(GEOSPH_MICRO AND benchmark_FOUND)
 endif()
 
 if(GEOSPH_FUZZ)
+  # Coverage guides the fuzzer through what reads a case: the loader, the parser and the registries
+  # of laws, boundaries and probes. The phases' pair loops go without it, so that the sanitizer
+  # tests of the same build run at the sanitizers' speed.
+  set(GEOSPH_FUZZ_COVERAGE -fsanitize-coverage=inline-8bit-counters,indirect-calls,trace-cmp,pc-table)
+  set_source_files_properties(core/config.cpp core/run/probes/register.cpp
+    constitutive/eos/register.cpp constitutive/soil/register.cpp constitutive/retention/register.cpp
+    boundaries/register.cpp apps/case/case_builder.cpp apps/case/plugins.cpp
+    apps/case/register_builtins.cpp tests/fuzz/fuzz_case_loader.cpp
+    PROPERTIES COMPILE_OPTIONS "${GEOSPH_FUZZ_COVERAGE}")
+  set_source_files_properties(phases/register.cpp phases/couplings/register.cpp PROPERTIES COMPILE_OPTIONS
+    "${GEOSPH_FUZZ_COVERAGE};-fsanitize-coverage-allowlist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_allowlist.txt")
   enable_testing()
   add_executable(fuzz_case_loader tests/fuzz/fuzz_case_loader.cpp)
   target_link_libraries(fuzz_case_loader PRIVATE geosph_loader)
