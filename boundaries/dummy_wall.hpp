@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "core/fluid_layer.hpp"
@@ -47,7 +48,11 @@ class DummyWall final : public Component<D> {
     }
     // Pore water carries n rho_w: the head over the gap needs the intrinsic rho_w.
     const double* porosity = F.has_scalar(kPorosity) ? F.scalar(kPorosity).data() : nullptr;
-    Extrapolate ex{W, W.vector("normal"), W.scalar("volume"), porosity, w.gravity, eos_};
+    // Clamped at 0 against a free surface's tension, but for a pore water under suction, whose
+    // walls must hold the suction too (at 0 they push it off the wall).
+    const double least =
+        F.has_scalar(kCapillaryPressure) ? -std::numeric_limits<double>::infinity() : 0.0;
+    Extrapolate ex{W, W.vector("normal"), W.scalar("volume"), porosity, w.gravity, eos_, least};
     std::vector<Source<D>> src{{fluid_, &F}};
     run_interaction<D>(w.neighbours, wall_, W, src, w.kernel, ex);
   }
@@ -63,6 +68,7 @@ class DummyWall final : public Component<D> {
     const double* porosity;  // null: free water
     Vec<D> gravity;
     const FluidLayer& eos;
+    double least_pressure;
 
     Acc initialize(std::size_t) const { return {}; }
     void interact(Acc& acc, std::size_t i, const Source<D>& s, std::uint32_t j,
@@ -77,7 +83,7 @@ class DummyWall final : public Component<D> {
     }
     void update(std::size_t i, const Acc& acc) const {
       double p = 0.0;
-      if (acc.w > 0.0) p = std::max(0.0, (acc.pw + gravity.dot(acc.rho_x)) / acc.w);
+      if (acc.w > 0.0) p = std::max(least_pressure, (acc.pw + gravity.dot(acc.rho_x)) / acc.w);
       wall.p[i] = p;
       wall.rho[i] = eos.density_for_pressure(p);
       wall.m[i] = wall.rho[i] * volume[i];

@@ -25,10 +25,18 @@ class FluidLayer {
   // The intrinsic density at zero pressure (kg/m^3) and the sound speed there (m/s).
   virtual double reference_density() const = 0;
   virtual double reference_sound_speed() const = 0;
+  // The pressure of an intrinsic density (its equation of state).
+  virtual double pressure_for_density(double rho) const = 0;
   // Its pore form, in a porous solid: the particles carry the partial density n rho, the
   // equation of state takes the intrinsic rho / n, the pair forms use mixture volumes. The
   // coupling that makes it porous adds the layer's porosity field and keeps it.
   virtual void make_porous() = 0;
+  // Its pore form under suction too (an unsaturated soil): the pressure is the equation of
+  // state's plus the layer's capillary_pressure field, which the coupling adds and keeps; where a
+  // particle's pressure is negative, the pressure force takes the difference form, so that a
+  // uniform suction pulls nothing at the soil's surface (the sum form would pull the top row down
+  // by p / (rho h)).
+  virtual void hold_suction() = 0;
 };
 
 }  // namespace geosph

@@ -22,6 +22,11 @@ inline const std::string kPorosity = "porosity";
 // divergence of the mixture's volume flux, n v_w + (1 - n) v_s.
 inline const std::string kWaterFlux = "water_flux";
 inline const std::string kPorosityRate = "porosity_rate";
+// The share of the pores that water fills (Richards' soil, an unsaturated pore water).
+inline const std::string kSaturation = "saturation";
+// A pore fluid's pressure beyond its equation of state's, set by a coupling: the capillary
+// pressure (-suction) of an unsaturated pore water, 0 where it is saturated.
+inline const std::string kCapillaryPressure = "capillary_pressure";
 
 template <int D>
 class ParticleSet {

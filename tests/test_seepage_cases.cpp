@@ -500,3 +500,47 @@ TEST(PoreAir, DrySoilWithAirInItsPoresStandsAsWithout) {
   EXPECT_NEAR(r.at("base_air_pressure"), 1.204 * 9.81 * 0.98, 1.0);
   EXPECT_NEAR(r.at("air_volume"), 0.2, 0.002);
 }
+
+// The layered unsaturated coupling at rest (cases/unsaturated_column): the pore water fills the
+// pores below a water table at 0.2 m and in part above it, at the linear law's saturation of the
+// hydrostatic suction. Over 0.3 s the pore pressure stays within the hydrostatic tank's L2 of
+// 2 % of gamma_w (0.2 - z) (0.27 % measured over 1 s), the saturation at 0.45 m within 0.002 of
+// the law's 0.7548 and the water's volume within 1e-4 of its start.
+TEST(UnsaturatedSeepage, ColumnAtRestHoldsItsSuctionAndItsWater) {
+  const auto r = run_seepage_case("unsaturated_column/unsaturated_column.yaml",
+                                  {"time.end=0.3", "output.vtk=false", "output.hdf5=false"},
+                                  "unsaturated_column");
+  EXPECT_LT(r.results.at("max_pore_pressure_error"), 0.02);
+  const auto& s = r.report.series;
+  EXPECT_NEAR(s.of("S_45").back(), 1.0 - 0.981 * 0.25, 0.002);
+  EXPECT_NEAR(s.of("water_volume").back() / s.of("water_volume").front(), 1.0, 1e-4);
+}
+
+// Water redistributing in a closed unsaturated column, soil and pore water as two layers, against
+// an independent 1D Richards solve of the same column (cases/unsaturated_column/
+// redistribution_1d.py, 500 cells): the pressure head at 5 - 45 cm at 0.5 and 1 s. REFERENCES
+// gives no tolerance for the layered run against the single-layer one; the bound is 2.5 cm (of
+// the 20 cm head it starts at; 1.98 and 2.24 cm measured at this dx = 2 cm, 1.13 and 1.24 cm at
+// 1 cm: first order in dx, docs/VALIDATION.md), and the water is kept.
+TEST(UnsaturatedSeepage, RedistributionFollowsTheOneDimensionalRichardsSolve) {
+  const auto r =
+      run_seepage_case("unsaturated_column/redistribution.yaml",
+                       {"time.end=1.0", "output.vtk=false", "output.hdf5=false"}, "redistribution");
+  struct Row {
+    double t;
+    std::vector<double> heads;  // m, at z = 0.05, 0.15, 0.25, 0.35, 0.45 m
+  };
+  const std::vector<Row> table{{0.5, {-0.0986, -0.1609, -0.2000, -0.2391, -0.3014}},
+                               {1.0, {-0.0504, -0.1311, -0.2000, -0.2689, -0.3496}}};
+  const std::vector<std::string> probes{"p_05", "p_15", "p_25", "p_35", "p_45"};
+  const auto& s = r.report.series;
+  const double gamma_w = 1000.0 * 9.81;
+  for (const auto& row : table)
+    for (std::size_t p = 0; p < probes.size(); ++p) {
+      const double cm = 100.0 * s.at(probes[p], row.t) / gamma_w;
+      std::printf("t %.1f s %s: %.3f cm (1D solve %.3f)\n", row.t, probes[p].c_str(), cm,
+                  100.0 * row.heads[p]);
+      EXPECT_NEAR(cm, 100.0 * row.heads[p], 2.5) << probes[p] << " at " << row.t << " s";
+    }
+  EXPECT_NEAR(s.of("water_volume").back() / s.of("water_volume").front(), 1.0, 1e-4);
+}

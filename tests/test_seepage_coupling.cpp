@@ -243,3 +243,61 @@ TEST(SeepageCoupling, MixtureFluxContinuityFollowsThePorosity) {
   }
   EXPECT_EQ(checked, 16);
 }
+
+// Unsaturated (a retention law): a 3D column at rest, rigid soil, a water table at 0.1 m and the
+// linear law's saturation of the hydrostatic suction above it. Every water particle takes its
+// saturation, capillary pressure and water content at the start; after 2,000 steps its pressure
+// is within 1 % of gamma_w's head's range of gamma_w (0.1 - z) and nothing has moved far.
+TEST(SeepageCoupling, UnsaturatedColumnIn3DHoldsItsSuction) {
+  const std::string text = R"(
+name: unsaturated_3d
+dimension: 3
+particles: {dx: 0.02}
+gravity: [0, 0, -9.81]
+time: {end: 1.0, cfl: 0.2}
+domain: {min: [-0.1, -0.1, -0.1], max: [0.14, 0.14, 0.4]}
+phases:
+  - name: water
+    model: water
+    density: 1000
+    eos: {model: tait, sound_speed: 40}
+    blocks: [{min: [0, 0, 0], max: [0.04, 0.04, 0.3], head: 0.1}]
+  - name: soil
+    model: soil
+    grain_density: 2650
+    porosity: 0.3
+    rigid: true
+    law: {model: linear_elastic, young_modulus: 1.0e7, poisson_ratio: 0.3}
+    initial_stress: {model: none}
+    blocks: [{min: [0, 0, 0], max: [0.04, 0.04, 0.3]}]
+couplings:
+  - {model: seepage, between: [soil, water], law: {model: darcy, hydraulic_conductivity: 1.0e-3},
+     retention: {model: linear, slope: 0.981}}
+walls:
+  - {name: x0, holds: [water, soil], slip: free_slip, block: {min: [-0.06, -0.06, -0.06], max: [0, 0.1, 0.3], normal: [1, 0, 0]}}
+  - {name: x1, holds: [water, soil], slip: free_slip, block: {min: [0.04, -0.06, -0.06], max: [0.1, 0.1, 0.3], normal: [-1, 0, 0]}}
+  - {name: y0, holds: [water, soil], slip: free_slip, block: {min: [0, -0.06, -0.06], max: [0.04, 0, 0.3], normal: [0, 1, 0]}}
+  - {name: y1, holds: [water, soil], slip: free_slip, block: {min: [0, 0.04, -0.06], max: [0.04, 0.1, 0.3], normal: [0, -1, 0]}}
+  - {name: base, holds: [water, soil], slip: no_slip, block: {min: [0, 0, -0.06], max: [0.04, 0.04, 0], normal: [0, 0, 1]}}
+)";
+  auto cs =
+      build_case<3>(Config::load_string(text, "unsaturated_3d.yaml"), builtin_registries<3>());
+  cs->sim.initialize();
+  auto& w = cs->sim.world;
+  const auto& W = w.layers[w.layer_index("water")];
+  const double gamma_w = 1000.0 * 9.81;
+  for (std::size_t i = 0; i < W.size(); ++i) {
+    const double z = W.x[i][2];
+    const double S = z > 0.1 ? 1.0 - 0.981 * (z - 0.1) : 1.0;
+    ASSERT_NEAR(W.scalar(kSaturation)[i], S, 1e-9) << z;
+    ASSERT_NEAR(W.p[i], gamma_w * (0.1 - z), 1e-6 * gamma_w) << z;
+  }
+  const std::vector<Vec<3>> start = W.x;
+  for (int k = 0; k < 2000; ++k) cs->sim.step();
+  double moved = 0.0;
+  for (std::size_t i = 0; i < W.size(); ++i) {
+    EXPECT_NEAR(W.p[i], gamma_w * (0.1 - W.x[i][2]), 0.01 * gamma_w * 0.3) << W.x[i][2];
+    moved = std::max(moved, (W.x[i] - start[i]).norm());
+  }
+  EXPECT_LT(moved, 1e-3);
+}

@@ -24,9 +24,15 @@ void register_couplings(CouplingRegistry<D>& r) {
                          "frozen_partner",
                          "each layer's velocity update toward its partners' current velocity, or "
                          "both layers solved at once pair by pair (momentum conserved exactly; "
-                         "conjugate gradients, dearer)")},
-      "saturated soil and pore water as overlapping layers: porosity, pore pressure, buoyancy, "
-      "implicit drag from a seepage law");
+                         "conjugate gradients, dearer)"),
+       ParamSpec::table("retention",
+                        "a retention law {model: van_genuchten, ...}: the water fills the pores "
+                        "in part where its saturation rho / (n rho_w) is below 1, at the law's "
+                        "suction, with the drag over k_r and Bishop's chi on the soil (no "
+                        "air-entry laws)",
+                        "none: saturated")},
+      "soil and pore water as overlapping layers: porosity, pore pressure, buoyancy, implicit "
+      "drag from a seepage law; unsaturated with a retention law");
   r.add(
       "richards",
       [](const Config& c, CouplingContext<D>& ctx) -> std::unique_ptr<Component<D>> {

@@ -37,8 +37,8 @@ namespace geosph {
 
 inline const std::string kPonded = "ponded", kRunoff = "runoff", kRunoffRate = "runoff_rate";
 inline const std::string kPressureHead = "pressure_head", kWaterContent = "water_content",
-                         kWaterContentRate = "water_content_rate", kSaturation = "saturation",
-                         kTotalHead = "total_head", kMeanPorePressure = "mean_pore_pressure";
+                         kWaterContentRate = "water_content_rate", kTotalHead = "total_head",
+                         kMeanPorePressure = "mean_pore_pressure";
 
 template <int D>
 struct HeadZone {

@@ -14,6 +14,13 @@
 // (frozen partner: stable at any dt, exact in the steady state, momentum conserved to O(dt^2)),
 // or for both layers at once pair by pair (implicit_drag: momentum_conserving,
 // pair_drag_solve.hpp).
+// Unsaturated (a retention law in the case): the water fills the pores in part. A water
+// particle's saturation is S = rho / (n rho_w) of its partial density; where S < 1 its pressure
+// is the suction of the law, p_w = -gamma_w h(S_e) (the air at p_a = 0), its volume fraction
+// n S takes the porosity's place in its intrinsic density, and its drag is
+// (n S)^2 gamma_w / (k k_r(S_e)); the soil feels Bishop's share of the water,
+// -(1 - n) chi grad p_w - p_w grad chi + n (S - chi) grad p_w per unit mixture volume (the
+// saturated -(1 - n) grad p_w at S = chi = 1).
 #pragma once
 
 #include <algorithm>
@@ -22,6 +29,8 @@
 #include <string>
 #include <vector>
 
+#include "constitutive/retention/retention_law.hpp"
+#include "core/fluid_layer.hpp"
 #include "core/pair_loop.hpp"
 #include "core/time_level.hpp"
 #include "core/world.hpp"
@@ -36,6 +45,7 @@ struct SeepageParameters {
   double water_density = 1000.0;     // rho_w, kg/m^3
   bool water_porosity = false;       // the drag's n from the water particle, not the soil's
   bool momentum_conserving = false;  // the drag solved for both layers at once
+  bool rigid_soil = false;           // a fixed skeleton: the water's forces on it are not applied
 };
 
 // The soil's pore-pressure field: Shepard-interpolated from the water at each soil particle.
@@ -52,14 +62,20 @@ class SeepageCoupling final : public Component<D> {
   // dummy walls of the water, whose pressures complete the pore pressure at soil beside a wall.
   SeepageCoupling(std::size_t soil, std::size_t water, std::vector<std::size_t> soil_walls,
                   std::vector<std::size_t> water_walls, SeepageParameters p,
-                  std::unique_ptr<SeepageLaw> law)
+                  std::unique_ptr<SeepageLaw> law,
+                  std::unique_ptr<RetentionLaw> retention = nullptr,
+                  const FluidLayer* fluid = nullptr)
       : soil_(soil),
         water_(water),
         walls_(std::move(soil_walls)),
         water_walls_(std::move(water_walls)),
         p_(p),
         law_(std::move(law)),
-        inertial_(law_->inertial()) {}
+        inertial_(law_->inertial()),
+        retention_(std::move(retention)),
+        fluid_(fluid) {}
+
+  bool unsaturated() const { return retention_ != nullptr; }
 
   std::string name() const override { return "seepage"; }
 
@@ -92,18 +108,22 @@ class SeepageCoupling final : public Component<D> {
     // water's partial density along the porosity's change and sets the flux.
     const bool flux = w.layers[water_].has_vector(kWaterFlux);
     std::vector<std::string> at_water_writes{water + "." + kPorosity, "seepage.water_drag"};
+    if (unsaturated())
+      for (const std::string& f : {kSaturation, kCapillaryPressure})
+        at_water_writes.push_back(water + "." + f);
     if (flux)
       for (const std::string& f :
            {std::string("rho"), previous_name("rho"), kWaterFlux, kPorosityRate})
         at_water_writes.push_back(water + "." + f);
-    Stage<D> at_water{"seepage: porosity and drag at the water",
-                      water,
-                      {},
-                      {},
-                      fields_of(water, flux ? std::vector<std::string>{"x", "v", "rho"}
-                                            : std::vector<std::string>{"x"}),
-                      at_water_writes,
-                      [this](World<D>& world) { water_side(world); }};
+    Stage<D> at_water{
+        "seepage: porosity and drag at the water",
+        water,
+        {},
+        {},
+        fields_of(water, flux || unsaturated() ? std::vector<std::string>{"x", "v", "rho"}
+                                               : std::vector<std::string>{"x"}),
+        at_water_writes,
+        [this](World<D>& world) { water_side(world); }};
     std::vector<std::string> at_soil_particles{"x", "v", "m", "rho", kHydraulicConductivity};
     if (inertial_) at_soil_particles.push_back(kInertialCoefficient);
     at_water.from(soil, at_soil_particles);
@@ -115,7 +135,9 @@ class SeepageCoupling final : public Component<D> {
                      fields_of(soil, {"x", "rho"}),
                      {soil + "." + kPorePressure, soil + ".a", "seepage.soil_drag"},
                      [this](World<D>& world) { soil_side(world); }};
-    at_soil.from(water, {"x", "v", "m", "rho", "p", kPorosity});
+    std::vector<std::string> at_water_particles{"x", "v", "m", "rho", "p", kPorosity};
+    if (unsaturated()) at_water_particles.push_back(kSaturation);
+    at_soil.from(water, at_water_particles);
     for (std::size_t k : water_walls_) at_soil.from(w.layers[k].name(), {"x", "m", "rho", "p"});
     return {std::move(law), std::move(at_water), std::move(at_soil)};
   }
@@ -198,7 +220,46 @@ class SeepageCoupling final : public Component<D> {
     SourcesOf<D, typename WaterSide::FromWall> walls;
     for (std::size_t k : walls_) walls.push_back({{k, &w.layers[k]}, {}});
     gather<D>(w.neighbours, water_, Wt, w.kernel, in, soil, walls);
+    if (unsaturated()) saturation(w);
     if (pairs) fill_pairs<Inertial>(w);
+  }
+
+  // Each water particle's saturation from its partial density and the porosity just
+  // interpolated; where it is below 1 in the soil, its volume fraction n S takes the porosity's
+  // place (its equation of state's pressure is then 0), its capillary pressure is the law's
+  // -gamma_w h(S_e), its drag takes S^2 / k_r and Bishop's chi is kept for the soil.
+  void saturation(World<D>& w) {
+    auto& Wt = w.layers[water_];
+    auto& porosity = Wt.scalar(kPorosity);
+    auto& sat = Wt.scalar(kSaturation);
+    auto& capillary = Wt.scalar(kCapillaryPressure);
+    const double gamma_w = p_.water_density * kStandardGravity;
+    const std::size_t n = Wt.owned();
+    drag_factor_.assign(Wt.size(), 1.0);
+    chi_.assign(Wt.size(), 1.0);
+    const double rho_w = p_.water_density, residual = retention_->residual_saturation();
+    const long count = static_cast<long>(n);
+#pragma omp parallel for schedule(static)
+    for (long c = 0; c < count; ++c) {
+      const std::size_t i = static_cast<std::size_t>(c);
+      const double por = porosity[i];
+      const double S = por < kFreeWater ? Wt.rho[i] / (por * rho_w) : 1.0;
+      if (!(S < 1.0)) {
+        sat[i] = 1.0;
+        capillary[i] = 0.0;
+        continue;
+      }
+      sat[i] = S;
+      porosity[i] = por * S;
+      const double se = effective_saturation(S, residual);
+      capillary[i] = -gamma_w * retention_->suction_head(se);
+      const double kr = std::max(retention_->relative_permeability(se), kLeastRelativePermeability);
+      // The water's own drag was summed with n^2 whichever n the pairs take; the soil's sums
+      // and the pair solve read the porosity field, n S where the drag's n is the water's.
+      drag_factor_[i] = (p_.water_porosity ? 1.0 : S * S) / kr;
+      chi_[i] = retention_->bishop_chi(se);
+      water_drag_[i].coefficient *= S * S / kr;
+    }
   }
 
   // The momentum-conserving solve's pairs: K_ij of each water <- soil pair (the frozen update's
@@ -209,12 +270,14 @@ class SeepageCoupling final : public Component<D> {
     auto& S = w.layers[soil_];
     pairs_.layout();
     using Fill = PairFill<Inertial>;
-    const Fill fill{&pairs_, extend_.data()};
+    const double* factor = unsaturated() ? drag_factor_.data() : nullptr;
+    const Fill fill{&pairs_, extend_.data(), factor};
     const typename Fill::FromSoil from_soil{
         &Wt,
         Wt.scalar(kPorosity).data(),
         darcy_factor_.data(),
         Inertial ? S.scalar(kInertialCoefficient).data() : nullptr,
+        factor,
         p_.grain_density,
         p_.water_density * kStandardGravity,
         p_.water_porosity,
@@ -250,9 +313,14 @@ class SeepageCoupling final : public Component<D> {
                   Inertial ? S.scalar(kInertialCoefficient).data() : nullptr,
                   p_.grain_density,
                   p_.water_density * kStandardGravity,
-                  p_.water_porosity};
+                  p_.water_porosity,
+                  p_.rigid_soil};
+    const bool uns = unsaturated();
     SourcesOf<D, typename Side::FromWater> water{
-        {{water_, &Wt}, {p_.water_porosity ? Wt.scalar(kPorosity).data() : nullptr}}};
+        {{water_, &Wt},
+         {p_.water_porosity ? Wt.scalar(kPorosity).data() : nullptr,
+          uns ? Wt.scalar(kSaturation).data() : nullptr, uns ? chi_.data() : nullptr,
+          uns ? drag_factor_.data() : nullptr}}};
     SourcesOf<D, typename Side::FromWall> walls;
     for (std::size_t k : water_walls_) walls.push_back({{k, &w.layers[k]}, {}});
     gather<D>(w.neighbours, soil_, S, w.kernel, ss, water, walls);
@@ -266,7 +334,7 @@ class SeepageCoupling final : public Component<D> {
                                  *up.base[water_], up.step);
       return;
     }
-    relax(w.layers[soil_], soil_drag_, *up.base[soil_], up.step);
+    if (!p_.rigid_soil) relax(w.layers[soil_], soil_drag_, *up.base[soil_], up.step);
     relax(w.layers[water_], water_drag_, *up.base[water_], up.step);
   }
 
@@ -286,11 +354,30 @@ class SeepageCoupling final : public Component<D> {
     water_side(w);
     rescale_below_ = static_cast<std::size_t>(-1);
     auto& Wt = w.layers[water_];
-    const auto& n = Wt.scalar(kPorosity);
+    auto& n = Wt.scalar(kPorosity);
     for (std::size_t i = first; i < Wt.size(); ++i) {
+      // Unsaturated: placed under suction (below the intrinsic density at zero pressure), a
+      // particle takes the saturation of its suction, at that density.
+      const double p = unsaturated() ? fluid_->pressure_for_density(Wt.rho[i]) : 0.0;
+      if (p < 0.0 && n[i] < kFreeWater) {
+        const double S = retention_->saturation(-p / (p_.water_density * kStandardGravity));
+        const double r = n[i] * S * p_.water_density / Wt.rho[i];
+        Wt.rho[i] *= r;
+        Wt.m[i] *= r;
+        continue;
+      }
       Wt.rho[i] *= n[i];
       Wt.m[i] *= n[i];
     }
+    if (unsaturated()) saturation(w);
+  }
+
+  // Water where the soil's porosity interpolates to 1 within this is free, never unsaturated.
+  static constexpr double kFreeWater = 1.0 - 1e-6;
+  // The drag's k_r is kept above this, so that water too dry to move is held, not divided by 0.
+  static constexpr double kLeastRelativePermeability = 1e-9;
+  static double effective_saturation(double S, double residual) {
+    return std::clamp((S - residual) / (1.0 - residual), 1e-12, 1.0);
   }
 
   // Per unit mixture volume (kg/m^3/s); divided by the particle's own partial density it is the
@@ -348,6 +435,9 @@ class SeepageCoupling final : public Component<D> {
     struct Acc {
       double cover = 0.0, pw = 0.0, drag_cover = 0.0, inertial_cover = 0.0, wall_cover = 0.0;
       Vec<D> p_grad = Vec<D>::Zero(), grad = Vec<D>::Zero(), vw = Vec<D>::Zero();
+      // Unsaturated: the water's own cover, saturation and chi sums and gradients.
+      double water_cover = 0.0, saturation = 0.0, chi = 0.0;
+      Vec<D> water_grad = Vec<D>::Zero(), chi_grad = Vec<D>::Zero();
     };
     ParticleSet<D>& soil;
     std::vector<double>& pore_pressure;
@@ -356,6 +446,7 @@ class SeepageCoupling final : public Component<D> {
     const double* inertial;      // b; null unless Inertial
     double grain_density, gamma_w;
     bool water_porosity;
+    bool rigid;  // the soil's pore pressure only
     Acc initialize(std::size_t) const { return {}; }
     // The pore pressure field from water and walls alike.
     static double pressure_sums(Acc& acc, const Source<D>& s, std::uint32_t j, const Pair<D>& pr) {
@@ -369,11 +460,24 @@ class SeepageCoupling final : public Component<D> {
     }
     struct FromWater {
       const double* porosity;  // of the water particles; null: the pair's n is the soil's
+      // Unsaturated, of the water particles; else null.
+      const double* saturation;
+      const double* chi;
+      const double* drag_factor;
       void interact(Acc& acc, std::size_t, const Source<D>& s, std::uint32_t j,
                     const Pair<D>& pr) const {
         const double vol = pressure_sums(acc, s, j, pr);
         const double n = porosity ? porosity[j] : 1.0;
-        const double weight = n * n * vol * pr.w;
+        double weight = n * n * vol * pr.w;
+        if (saturation) {
+          const double vw = vol * pr.w;
+          acc.water_cover += vw;
+          acc.saturation += vw * saturation[j];
+          acc.chi += vw * chi[j];
+          acc.water_grad += vol * pr.grad_w;
+          acc.chi_grad += vol * chi[j] * pr.grad_w;
+          weight *= drag_factor[j];
+        }
         acc.drag_cover += weight;
         if constexpr (Inertial) acc.inertial_cover += n * weight;
         acc.vw += weight * s.set->v[j];
@@ -394,7 +498,21 @@ class SeepageCoupling final : public Component<D> {
       }
       const double p = acc.pw / acc.cover;
       pore_pressure[i] = p;
-      soil.a[i] -= (acc.p_grad - p * acc.grad) / grain_density;
+      if (rigid) {
+        drag[i] = {};
+        return;
+      }
+      const Vec<D> grad_p = acc.p_grad - p * acc.grad;
+      if (acc.water_cover > 0.0) {
+        // Bishop: -(chi grad p + (p grad chi - n (S - chi) grad p) / (1 - n)) / rho_s.
+        const double chi = acc.chi / acc.water_cover, S = acc.saturation / acc.water_cover;
+        const Vec<D> grad_chi = acc.chi_grad - chi * acc.water_grad;
+        const double solid = soil.rho[i] / grain_density, n = 1.0 - solid;
+        soil.a[i] -=
+            (chi * grad_p + (p * grad_chi - n * (S - chi) * grad_p) / solid) / grain_density;
+      } else {
+        soil.a[i] -= grad_p / grain_density;
+      }
       if (!(acc.drag_cover > 0.0)) {
         drag[i] = {};
         return;
@@ -525,12 +643,14 @@ class SeepageCoupling final : public Component<D> {
     };
     PairDragSolve<D>* pairs;
     const double* extend;
+    const double* drag_factor;  // of the water particles, unsaturated; else null
     Acc initialize(std::size_t i) const { return {pairs->row_start(i), 0.0, Vec<D>::Zero()}; }
     struct FromSoil {
       const ParticleSet<D>* water;
       const double* water_porosity_field;
       const double* darcy_factor;
       const double* inertial;
+      const double* drag_factor;
       double grain_density, gamma_w;
       bool water_porosity;
       std::uint32_t* soil_of;
@@ -544,7 +664,8 @@ class SeepageCoupling final : public Component<D> {
         double per_head = darcy_factor[j];
         if constexpr (Inertial)
           per_head += gamma_w * inertial[j] * n * (water->v[i] - o.v[j]).norm();
-        const double pair_drag = n * n * per_head * volume_pair;
+        const double pair_drag =
+            n * n * per_head * volume_pair * (drag_factor ? drag_factor[i] : 1.0);
         soil_of[acc.at] = j;
         coupling[acc.at] = pair_drag;
         ++acc.at;
@@ -569,6 +690,9 @@ class SeepageCoupling final : public Component<D> {
   PairDragSolve<D> pairs_;      // momentum_conserving: K_ij -> implicit_velocity
   std::vector<double> extend_;  // of the water particles, for the pair solve
   int iterations_ = 0;
+  std::unique_ptr<RetentionLaw> retention_;  // unsaturated; else null
+  const FluidLayer* fluid_;                  // the water's equation of state, unsaturated
+  std::vector<double> drag_factor_, chi_;    // of the water particles, unsaturated
 };
 
 }  // namespace geosph

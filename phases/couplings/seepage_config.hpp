@@ -61,6 +61,11 @@ std::unique_ptr<SeepageCoupling<D>> make_seepage_coupling(const Config& c,
   p.momentum_conserving =
       c.choice("implicit_drag", "frozen_partner", {"frozen_partner", "momentum_conserving"}) ==
       "momentum_conserving";
+  p.rigid_soil = soil->rigid();
+  if (p.rigid_soil && p.momentum_conserving)
+    c.fail("implicit_drag", "layer '" + soil_name +
+                                "' is rigid: its velocity is not solved for; give "
+                                "frozen_partner (the water's drag toward the fixed skeleton)");
   // Walls that hold both layers continue the soil's porosity into themselves.
   std::vector<std::size_t> soil_walls;
   for (const auto& held : ctx.walls)
@@ -79,11 +84,41 @@ std::unique_ptr<SeepageCoupling<D>> make_seepage_coupling(const Config& c,
         pairs * 2.0 * (sizeof(std::uint32_t) + sizeof(double)) + rows + water_rows);
     world.layers[soil->layer()].add_scratch_bytes(rows);
   }
+  std::unique_ptr<RetentionLaw> retention;
+  if (c.has("retention")) {
+    const Config rc = c.child("retention");
+    const std::string rmodel = rc.string("model");
+    if (!ctx.retention_laws.contains(rmodel))
+      rc.fail("model", ctx.retention_laws.unknown_message(rmodel));
+    try {
+      retention = ctx.retention_laws.create(rmodel, rc);
+    } catch (const ConfigError& e) {
+      throw ConfigError(std::string(e.what()) + " (retention model '" + rmodel + "')");
+    }
+    // Saturated up to the air-entry head, the water's pressure would jump from 0 to the
+    // suction there as its saturation falls below 1.
+    if (retention->air_entry_head() > 0.0)
+      rc.fail("model", "retention model '" + rmodel +
+                           "' has an air-entry head, which the layered unsaturated water cannot "
+                           "take yet: give a law without one (van_genuchten, gardner, linear, "
+                           "liakopoulos) or use the richards coupling");
+    // The mixture-flux continuity carries a saturated water's partial density along the
+    // porosity; unsaturated, the partial density is the water's own.
+    if (world.layers[water->layer()].has_vector(kWaterFlux))
+      c.fail("retention",
+             "an unsaturated seepage coupling needs the water's continuity 'volume' "
+             "or 'mass', not 'mixture_flux' (layer '" +
+                 water_name + "')");
+    world.layers[water->layer()].add_scalar(kSaturation, 1.0);
+    world.layers[water->layer()].add_scalar(kCapillaryPressure, 0.0);
+    water->hold_suction();
+  }
   world.layers[water->layer()].add_scalar(kPorosity, 1.0);
   water->make_porous();
   soil->set_pore_fluid_density(p.water_density);
   auto coupling = std::make_unique<SeepageCoupling<D>>(soil->layer(), water->layer(), soil_walls,
-                                                       water->dummy_walls(), p, std::move(law));
+                                                       water->dummy_walls(), p, std::move(law),
+                                                       std::move(retention), water);
   coupling->declare_fields(world.layers[soil->layer()]);
   ctx.overlapping = true;
   return coupling;

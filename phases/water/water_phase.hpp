@@ -54,6 +54,8 @@ struct WaterParameters {
   // through a soil body's face and the ripple of its lattice, where v_w is not.
   enum class PoreContinuity { volume, mass, mixture_flux };
   PoreContinuity pore_continuity = PoreContinuity::volume;
+  // Pore water under suction: the difference form where p_i < 0 (FluidLayer::hold_suction).
+  bool suction_difference = false;
 };
 
 template <int D>
@@ -67,6 +69,7 @@ class FluidPhase final : public Phase<D>, public FluidLayer {
   const EquationOfState& eos() const { return *eos_; }
   std::size_t layer() const override { return layer_; }
   double density_for_pressure(double p) const override { return eos_->density(p); }
+  double pressure_for_density(double rho) const override { return eos_->pressure(rho); }
   void add_dummy_wall(std::size_t layer) override { dummy_walls_.push_back(layer); }
   const std::vector<std::size_t>& dummy_walls() const override { return dummy_walls_; }
   double reference_density() const override { return eos_->reference_density(); }
@@ -102,11 +105,13 @@ class FluidPhase final : public Phase<D>, public FluidLayer {
 
   // Pore water: the layer carries the porosity (1 in free water), set by a coupling each step.
   void make_porous() override { porous_ = true; }
+  void hold_suction() override { params_.suction_difference = true; }
 
   std::vector<Stage<D>> stages(const World<D>& w) override {
     const std::string me = w.layers[layer_].name();
     std::vector<std::string> own{"rho"};
     if (porous_) own.push_back(kPorosity);
+    if (params_.suction_difference) own.push_back(kCapillaryPressure);
     std::vector<Stage<D>> out;
     out.push_back({model_ + " pressure from the equation of state",
                    me,
@@ -160,6 +165,12 @@ class FluidPhase final : public Phase<D>, public FluidLayer {
       rho = &intrinsic_;
     }
     c_max_ = eos_->update_pressure(*rho, L.p, L.size());
+    if (params_.suction_difference) {
+      const auto& capillary = L.scalar(kCapillaryPressure);
+      const long count = static_cast<long>(L.size());
+#pragma omp parallel for schedule(static)
+      for (long i = 0; i < count; ++i) L.p[i] += capillary[i];
+    }
     check_density(w, L, *rho);
   }
 
@@ -237,7 +248,14 @@ struct WaterAcc {
   // Pore water: the pressure force and the kernel's first moment -sum V_j x_ij . grad W / D.
   Vec<D> pressure = Vec<D>::Zero();
   double moment = 0.0;
+  // Pore water under suction: the whole first moment -sum V_j grad W x_ij^T, whose inverse
+  // makes the difference form exact for a linear pressure where the kernel is cut (the soil's
+  // surface), so that a hydrostatic suction holds there.
+  Eigen::Matrix<double, D, D> gradient_moment = Eigen::Matrix<double, D, D>::Zero();
 };
+
+// A first moment of at least a quarter of a full kernel's (1 in each axis).
+inline constexpr double kLeastMomentDeterminant = 0.25;
 
 template <int D>
 struct WaterRates {
@@ -247,10 +265,17 @@ struct WaterRates {
   bool normalise;               // the pore pressure force by the kernel's first moment above 1
   const double* porosity;       // pore water with the mixture_flux continuity; else null
   const double* porosity_rate;  // dn/dt at a fixed point, with it
+  bool suction;                 // pore water under suction: its difference form corrected
   WaterAcc<D> initialize(std::size_t) const { return {}; }
   void update(std::size_t i, const WaterAcc<D>& acc) const {
     const double moment = normalise ? std::max(1.0, acc.moment / D) : 1.0;
-    self.a[i] += acc.a + acc.pressure / moment + gravity;
+    Vec<D> pressure = acc.pressure / moment;
+    if (suction && self.p[i] < 0.0) {
+      // Only where the moment is a kernel's, not a stray particle's few neighbours.
+      const double det = acc.gradient_moment.determinant();
+      if (det > kLeastMomentDeterminant) pressure = acc.gradient_moment.inverse() * acc.pressure;
+    }
+    self.a[i] += acc.a + pressure + gravity;
     self.drho[i] += acc.drho;
     if (porosity_rate) self.drho[i] -= self.rho[i] / porosity[i] * porosity_rate[i];
     xsph[i] += acc.shift;
@@ -327,7 +352,10 @@ struct PoreWaterPairs {
     const double vol_j = o.m[j] / rho_j;
     const double rho_wi = rho_i / n_i, rho_wj = rho_j / n_j;
     const Vec<D> vij = self.v[i] - o.v[j];
-    acc.pressure -= vol_j * (o.p[j] + self.p[i]) / rho_wi * pr.grad_w;
+    // p_j + p_i, or under suction p_j - p_i: equal at p_i = 0.
+    const double p_i = prm.suction_difference && self.p[i] < 0.0 ? -self.p[i] : self.p[i];
+    acc.pressure -= vol_j * (o.p[j] + p_i) / rho_wi * pr.grad_w;
+    if (prm.suction_difference) acc.gradient_moment -= vol_j * pr.grad_w * pr.xij.transpose();
     if (prm.normalised_pressure_gradient) acc.moment -= vol_j * pr.xij.dot(pr.grad_w);
     const double vx = vij.dot(pr.xij);
     if (vx < 0.0 && (Fluid || prm.wall_no_slip))
@@ -342,7 +370,10 @@ struct PoreWaterPairs {
     }
     if constexpr (Fluid) {
       acc.shift -= prm.xsph * vol_j * pr.w * vij;
-      if (prm.density_diffusion > 0.0) {
+      // Not under suction: there the intrinsic density stays rho0 (the capillary pressure
+      // carries the head), and the hydrostatic part would drive a density flux at rest.
+      const bool suction = prm.suction_difference && (self.p[i] < 0.0 || o.p[j] < 0.0);
+      if (prm.density_diffusion > 0.0 && !suction) {
         // On the intrinsic density, so that the step in n at a mudline is not diffused.
         const double psi = diffused_difference(c, i, j, rho_wi, rho_wj, pr) / (pr.r * pr.r);
         acc.drho +=
@@ -375,7 +406,8 @@ void FluidPhase<D>::rates(World<D>& w) {
                            w.gravity,
                            porous_ && params_.normalised_pressure_gradient,
                            flux ? L.scalar(kPorosity).data() : nullptr,
-                           flux ? L.scalar(kPorosityRate).data() : nullptr};
+                           flux ? L.scalar(kPorosityRate).data() : nullptr,
+                           porous_ && params_.suction_difference};
   const WaterPairContext<D> c{&L,
                               &params_,
                               porous_ ? L.scalar(kPorosity).data() : nullptr,
