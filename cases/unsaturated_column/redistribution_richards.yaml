@@ -24,6 +24,8 @@ couplings:
     retention: {model: linear, slope: 0.981}
     hydraulic_conductivity: 1.0e-2
     initial_pressure_head: -0.2
+    # The layered run's saturated storage, n gamma_w / (rho_w c0^2) with its c0 = 40 m/s.
+    specific_storage: 1.84e-3
 walls:
   - {name: left, holds: [soil], slip: free_slip, block: {min: [-0.06, -0.06], max: [0, 0.56], normal: [1, 0]}}
   - {name: right, holds: [soil], slip: free_slip, block: {min: [0.1, -0.06], max: [0.16, 0.56], normal: [-1, 0]}}
