@@ -544,3 +544,23 @@ TEST(UnsaturatedSeepage, RedistributionFollowsTheOneDimensionalRichardsSolve) {
     }
   EXPECT_NEAR(s.of("water_volume").back() / s.of("water_volume").front(), 1.0, 1e-4);
 }
+
+// The same column with its soil's surface open (cases/unsaturated_column/redistribution_open.yaml):
+// the water under suction stays in the soil without a wall above it (no particle more than a
+// spacing past the soil's extent: the top row rises to 0.510 m at 0.5 s, and without the soil's
+// Shepard porosity at the water it left the soil and stopped the run at 1.29 s; this one runs
+// 1.5 s), its volume kept, and the
+// heads at 0.5 s within 2.5 cm of the 1D solve (whose top is closed: the no-flux surface; 2.41 cm
+// measured, 4.02 at 1 s, where the top rows are disordered: docs/VALIDATION.md).
+TEST(UnsaturatedSeepage, OpenSurfaceKeepsItsWaterInTheSoil) {
+  const auto r = run_seepage_case("unsaturated_column/redistribution_open.yaml",
+                                  {"time.end=1.5", "output.vtk=false", "output.hdf5=false"},
+                                  "redistribution_open");
+  const auto& s = r.report.series;
+  for (double outside : s.of("water_outside_soil")) ASSERT_EQ(outside, 0.0);
+  EXPECT_NEAR(s.of("water_volume").back() / s.of("water_volume").front(), 1.0, 1e-4);
+  const std::vector<double> heads{-0.0986, -0.1609, -0.2000, -0.2391, -0.3014};  // at 0.5 s
+  const std::vector<std::string> probes{"p_05", "p_15", "p_25", "p_35", "p_45"};
+  for (std::size_t p = 0; p < probes.size(); ++p)
+    EXPECT_NEAR(100.0 * s.at(probes[p], 0.5) / (1000.0 * 9.81), 100.0 * heads[p], 2.5) << probes[p];
+}

@@ -207,7 +207,8 @@ class SeepageCoupling final : public Component<D> {
                        p_.water_porosity,
                        pairs ? pairs_.partners.data() : nullptr,
                        pairs ? extend_.data() : nullptr,
-                       flux_out};
+                       flux_out,
+                       unsaturated()};
     using FromSoil = typename WaterSide::template FromSoil<Inertial>;
     const FromSoil from_soil{&Wt,
                              darcy_factor_.data(),
@@ -562,6 +563,7 @@ class SeepageCoupling final : public Component<D> {
     std::uint32_t* partners;  // soil partners of each water particle; null unless pair solve
     double* extend;           // the wall's extension of the drag; null unless pair solve
     MixtureFluxOut mixture;
+    bool shepard_porosity;  // unsaturated: the soil's porosity, not faded where the soil ends
     Acc initialize(std::size_t) const { return {}; }
     template <bool Inertial>
     struct FromSoil {
@@ -602,7 +604,12 @@ class SeepageCoupling final : public Component<D> {
       // The wall continues the soil as far as the soil fills the kernel's part outside the wall:
       // continuous as the last soil particle leaves the kernel (a jump there, from the wall
       // counted as soil to not, took 24 % off n rho_w's intrinsic density at once).
-      const double solid = acc.solid / std::max(1.0 - acc.wall_cover, kLeastOpenCover);
+      // Unsaturated, the soil's own porosity wherever soil is in the kernel (Shepard): a fading n
+      // at the soil's open surface would dry a particle that moves out and wet one that moves
+      // in, whatever the water does.
+      const double solid = shepard_porosity
+                               ? (acc.soil_cover > 0.0 ? acc.solid / acc.soil_cover : 0.0)
+                               : acc.solid / std::max(1.0 - acc.wall_cover, kLeastOpenCover);
       const double n = std::clamp(1.0 - solid, 0.01, 1.0);
       if (mixture.flux) {
         if (i < mixture.rescale_below && porosity[i] > 0.0) {
