@@ -516,6 +516,29 @@ TEST(UnsaturatedSeepage, ColumnAtRestHoldsItsSuctionAndItsWater) {
   EXPECT_NEAR(s.of("water_volume").back() / s.of("water_volume").front(), 1.0, 1e-4);
 }
 
+namespace {
+// The 1D Richards solve of the closed column (cases/unsaturated_column/redistribution_1d.py,
+// 500 cells): the pressure head (m) at z = 0.05, 0.15, 0.25, 0.35, 0.45 m, the probes p_05 .. p_45.
+struct HeadRow {
+  double t;
+  std::vector<double> heads;
+};
+const std::vector<HeadRow> kRedistributionSolve{
+    {0.5, {-0.0986, -0.1609, -0.2000, -0.2391, -0.3014}},
+    {1.0, {-0.0504, -0.1311, -0.2000, -0.2689, -0.3496}}};
+// Each probe's pressure head at the row's time within `cm` of the solve's.
+void expect_heads_near(const CaseOutcome& r, const HeadRow& row, double cm) {
+  const std::vector<std::string> probes{"p_05", "p_15", "p_25", "p_35", "p_45"};
+  const double gamma_w = 1000.0 * 9.81;
+  for (std::size_t p = 0; p < probes.size(); ++p) {
+    const double head = 100.0 * r.report.series.at(probes[p], row.t) / gamma_w;
+    std::printf("t %.1f s %s: %.3f cm (1D solve %.3f)\n", row.t, probes[p].c_str(), head,
+                100.0 * row.heads[p]);
+    EXPECT_NEAR(head, 100.0 * row.heads[p], cm) << probes[p] << " at " << row.t << " s";
+  }
+}
+}  // namespace
+
 // Water redistributing in a closed unsaturated column, soil and pore water as two layers, against
 // an independent 1D Richards solve of the same column (cases/unsaturated_column/
 // redistribution_1d.py, 500 cells): the pressure head at 5 - 45 cm at 0.5 and 1 s. REFERENCES
@@ -526,22 +549,8 @@ TEST(UnsaturatedSeepage, RedistributionFollowsTheOneDimensionalRichardsSolve) {
   const auto r =
       run_seepage_case("unsaturated_column/redistribution.yaml",
                        {"time.end=1.0", "output.vtk=false", "output.hdf5=false"}, "redistribution");
-  struct Row {
-    double t;
-    std::vector<double> heads;  // m, at z = 0.05, 0.15, 0.25, 0.35, 0.45 m
-  };
-  const std::vector<Row> table{{0.5, {-0.0986, -0.1609, -0.2000, -0.2391, -0.3014}},
-                               {1.0, {-0.0504, -0.1311, -0.2000, -0.2689, -0.3496}}};
-  const std::vector<std::string> probes{"p_05", "p_15", "p_25", "p_35", "p_45"};
+  for (const auto& row : kRedistributionSolve) expect_heads_near(r, row, 2.5);
   const auto& s = r.report.series;
-  const double gamma_w = 1000.0 * 9.81;
-  for (const auto& row : table)
-    for (std::size_t p = 0; p < probes.size(); ++p) {
-      const double cm = 100.0 * s.at(probes[p], row.t) / gamma_w;
-      std::printf("t %.1f s %s: %.3f cm (1D solve %.3f)\n", row.t, probes[p].c_str(), cm,
-                  100.0 * row.heads[p]);
-      EXPECT_NEAR(cm, 100.0 * row.heads[p], 2.5) << probes[p] << " at " << row.t << " s";
-    }
   EXPECT_NEAR(s.of("water_volume").back() / s.of("water_volume").front(), 1.0, 1e-4);
 }
 
@@ -559,8 +568,5 @@ TEST(UnsaturatedSeepage, OpenSurfaceKeepsItsWaterInTheSoil) {
   const auto& s = r.report.series;
   for (double outside : s.of("water_outside_soil")) ASSERT_EQ(outside, 0.0);
   EXPECT_NEAR(s.of("water_volume").back() / s.of("water_volume").front(), 1.0, 1e-4);
-  const std::vector<double> heads{-0.0986, -0.1609, -0.2000, -0.2391, -0.3014};  // at 0.5 s
-  const std::vector<std::string> probes{"p_05", "p_15", "p_25", "p_35", "p_45"};
-  for (std::size_t p = 0; p < probes.size(); ++p)
-    EXPECT_NEAR(100.0 * s.at(probes[p], 0.5) / (1000.0 * 9.81), 100.0 * heads[p], 2.5) << probes[p];
+  expect_heads_near(r, kRedistributionSolve.front(), 2.5);  // at 0.5 s
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "core/config.hpp"
 #include "core/registry.hpp"
@@ -34,6 +35,19 @@ class RetentionLaw {
 };
 
 using RetentionLawRegistry = Registry<std::unique_ptr<RetentionLaw>, const Config&>;
+
+// The law a coupling's `retention:` block names; an unknown model or a bad parameter is an error
+// that names the block's key.
+inline std::unique_ptr<RetentionLaw> make_retention_law(const Config& block,
+                                                        const RetentionLawRegistry& laws) {
+  const std::string model = block.string("model");
+  if (!laws.contains(model)) block.fail("model", laws.unknown_message(model));
+  try {
+    return laws.create(model, block);
+  } catch (const ConfigError& e) {
+    throw ConfigError(std::string(e.what()) + " (retention model '" + model + "')");
+  }
+}
 
 // Fills the registry with the built-in laws (van_genuchten, gardner, brooks_corey, linear,
 // liakopoulos).

@@ -45,14 +45,7 @@ std::unique_ptr<RichardsCoupling<D>> make_richards_coupling(const Config& c,
   if (!p.rigid_soil) soil->solid()->set_pore_pressure_field(kMeanPorePressure);
   const Config lc = c.child("retention");
   const std::string model = lc.string("model");
-  if (!ctx.retention_laws.contains(model))
-    lc.fail("model", ctx.retention_laws.unknown_message(model));
-  std::unique_ptr<RetentionLaw> law;
-  try {
-    law = ctx.retention_laws.create(model, lc);
-  } catch (const ConfigError& e) {
-    throw ConfigError(std::string(e.what()) + " (retention model '" + model + "')");
-  }
+  std::unique_ptr<RetentionLaw> law = make_retention_law(lc, ctx.retention_laws);
   if (law->air_entry_head() > 0.0 && !(p.specific_storage > 0.0))
     c.fail("specific_storage",
            "retention model '" + model +

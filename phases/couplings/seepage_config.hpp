@@ -88,13 +88,7 @@ std::unique_ptr<SeepageCoupling<D>> make_seepage_coupling(const Config& c,
   if (c.has("retention")) {
     const Config rc = c.child("retention");
     const std::string rmodel = rc.string("model");
-    if (!ctx.retention_laws.contains(rmodel))
-      rc.fail("model", ctx.retention_laws.unknown_message(rmodel));
-    try {
-      retention = ctx.retention_laws.create(rmodel, rc);
-    } catch (const ConfigError& e) {
-      throw ConfigError(std::string(e.what()) + " (retention model '" + rmodel + "')");
-    }
+    retention = make_retention_law(rc, ctx.retention_laws);
     // Saturated up to the air-entry head, the water's pressure would jump from 0 to the
     // suction there as its saturation falls below 1.
     if (retention->air_entry_head() > 0.0)
