@@ -38,6 +38,8 @@ void register_phases(PhaseRegistry<D>& r) {
        {"viscosity.beta", "-", 0.0, 0.0, 1e300, "Monaghan artificial viscosity, quadratic"},
        {"artificial_stress.epsilon", "-", 0.5, 0.0, 1.0, "Gray et al. (0: off)"},
        {"artificial_stress.exponent", "-", 2.55, 1.0, 10.0, "n of (W / W(dx))^n"},
+       {"stress_regularisation", "steps", 0, 0, 1000,
+        "every N steps the flowing soil's stress is its neighbours' linear fit (0: off)"},
        {"damping.coefficient", "-", 0.0, 0.0, 1.0, "xi of -xi sqrt(E / (rho h^2)) v"},
        {"damping.until", "s", 0.0, 0.0, 1e300, "damping acts before this time"},
        ParamSpec::choice("initial_stress.model", {"k0", "none"}, "k0",

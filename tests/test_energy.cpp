@@ -53,12 +53,15 @@ Terms run_to(const std::string& text, double t_end) {
 
 // A 0.1 m x 0.05 m block (dx = 0.01 m) of the given law from the height `base` up, under
 // gravity tilted by tilt_deg, on a wall at y = 0 when one is given; no artificial stress.
-std::string block(const std::string& law, double base, double tilt_deg, const std::string& wall) {
+std::string block(const std::string& law, double base, double tilt_deg, const std::string& wall,
+                  double cfl = 0.3) {
   const double b = tilt_deg * std::numbers::pi / 180.0, g = 9.81;
   std::string text = "name: block\nparticles: {dx: 0.01}\ngravity: [" +
                      std::to_string(g * std::sin(b)) + ", " + std::to_string(-g * std::cos(b)) +
                      R"(]
-time: {end: 1.0, cfl: 0.3, scheme: symplectic}
+time: {end: 1.0, cfl: )" +
+                     std::to_string(cfl) +
+                     R"(, scheme: symplectic}
 phases:
   - {name: soil, model: soil, density: 2000, law: )" +
                      law + ", artificial_stress: {epsilon: 0}, blocks: [{min: [0, " +
@@ -83,8 +86,12 @@ TEST(EnergyRecord, FreeFallTurnsPotentialIntoKineticEnergyOnly) {
   // The K0 start unloads as the block falls and rings a little (elastic, viscous).
   EXPECT_NEAR(e.kinetic, e.potential_drop, 1e-3 * e.potential_drop);
   EXPECT_LT(std::fabs(e.residual), 1e-4 * e.potential_drop);
-  EXPECT_LT(std::fabs(e.plastic), 1e-6 * e.potential_drop);  // an elastic law: none but rounding
   EXPECT_EQ(e.wall, 0.0);
+  // An elastic law dissipates nothing: its plastic record is the time scheme's error in the
+  // stored energy (the stress power is taken at the evaluation's stress), second order in dt.
+  const Terms fine = run_to(block(kElastic, 0.0, 0.0, "", 0.15), 0.1);
+  EXPECT_LT(std::fabs(e.plastic), 1e-4 * e.potential_drop);
+  EXPECT_LT(std::fabs(fine.plastic), std::fabs(e.plastic) / 3.0);
 }
 
 // Dropped from 2 cm onto a no-slip wall: the block lands, bounces and rings; what it lost is
@@ -96,8 +103,11 @@ TEST(EnergyRecord, ElasticBlockDroppedOntoAWallClosesItsBalance) {
   EXPECT_GT(e.potential_drop, 0.0);
   EXPECT_GT(e.elastic, 0.0);
   EXPECT_GT(e.viscous, 0.0);
-  EXPECT_LT(std::fabs(e.plastic), 1e-5 * e.potential_drop);
   EXPECT_LT(std::fabs(e.residual), 0.02 * e.potential_drop);
+  // Its plastic record is the time scheme's error (above), falling with dt.
+  const Terms fine = run_to(block(kElastic, 0.02, 0.0, "no_slip", 0.15), 0.3);
+  EXPECT_LT(std::fabs(e.plastic), 1e-3 * e.potential_drop);
+  EXPECT_LT(std::fabs(fine.plastic), std::fabs(e.plastic) / 3.0);
 }
 
 // Sand (phi = 20 deg) under gravity tilted by 35 deg on a no-slip wall: the block fails and

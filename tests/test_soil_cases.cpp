@@ -89,6 +89,11 @@ TEST(ColumnCollapse, PlateauStaysAndRunOutFallsWithFriction) {
     EXPECT_LT(std::fabs(r->results.at("energy_residual_fraction")), 0.03);
     EXPECT_GT(r->results.at("energy_plastic"), 0.5 * r->results.at("energy_potential_drop"));
   }
+  // With the stress regularised, fewer than 2 % of the moved interior particles at zero stress
+  // while the soil flows (issue 11; 14 % without it).
+  for (const auto* r : {&weak, &strong})
+    for (double t = 0.1; t <= 0.6; t += 0.05)
+      EXPECT_LT(r->report.series.at("stress_free_fraction", t), 0.02) << "t = " << t;
   // The first failure line forms steeper than the friction angle, near 45 + phi / 2.
   const double early = weak.report.series.at("failure_angle", 0.1);
   EXPECT_GT(early, 19.8);

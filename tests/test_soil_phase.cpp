@@ -1,16 +1,49 @@
 // The soil phase's start: a K0 state outside the law's yield surface is named before the first
-// step (what the first correction would do to it), one inside is not.
+// step (what the first correction would do to it), one inside is not. Its stress regularisation:
+// exact for a linear stress field, only where the soil flows.
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
+#include "phases/soil/soil_phase.hpp"
 #include "tests/case_runner.hpp"
 
 using namespace geosph;
 using testing_support::build_from_text;
 
 namespace {
+const char* kBlock = R"(name: block
+particles: {dx: 0.005}
+time: {end: 0.01}
+phases:
+  - {name: soil, model: soil, density: 2000, stress_regularisation: 1,
+     law: {model: drucker_prager, young_modulus: 1.0e6, poisson_ratio: 0.3, cohesion: 0,
+           friction_angle: 30, dilatancy_angle: 0},
+     blocks: [{min: [0, 0], max: [0.1, 0.05]}]}
+walls:
+  - {name: base, holds: [soil], slip: no_slip, block: {min: [-0.02, -0.015], max: [0.12, 0.0], normal: [0, 1]}}
+)";
+
+SoilPhase<2>& soil_of(Case<2>& cs) {
+  for (auto& c : cs.sim.components)
+    if (auto* s = dynamic_cast<SoilPhase<2>*>(c.get())) return *s;
+  throw std::logic_error("no soil phase");
+}
+
+// A stress linear in x and z, different in each component, compressive and inside the cone
+// (the law's correction would change it otherwise).
+Mat3 linear_stress(const Vec<2>& x) {
+  Mat3 s = Mat3::Identity() * -(5000.0 + 2.0e4 * x[0] + 3.0e4 * x[1]);
+  for (int a = 0; a < 3; ++a)
+    for (int b = a; b < 3; ++b) {
+      const double d = 50.0 * (1 + a + b) * (1.0 + 10.0 * x[0] - 20.0 * x[1]);
+      s(a, b) += d;
+      s(b, a) = s(a, b);
+    }
+  return s;
+}
+
 // A block 0.1 m x 0.05 m (dx = 0.005: 200 particles) of cohesionless Drucker-Prager soil (phi =
 // 30 deg, psi = 0: alpha_phi = sin(phi) / 3) started geostatic at `k0` on a no-slip base.
 std::vector<std::string> start_notes(double k0) {
@@ -45,4 +78,52 @@ TEST(SoilPhase, AStartOutsideTheYieldSurfaceIsNamed) {
                                  "yield surface"),
             std::string::npos)
       << outside.front();
+}
+
+// The linear fit reproduces a linear stress field at every flowing particle, the block's edges
+// and corners included (a Shepard mean would not: it would pull the edges towards the inside).
+TEST(SoilPhase, StressRegularisationKeepsALinearField) {
+  auto cs = build_from_text(kBlock, "block.yaml");
+  auto& L = cs->sim.world.layers[0];
+  auto& sigma = L.tensor("stress");
+  auto& flow = L.scalar("plastic_strain_rate");
+  for (std::size_t i = 0; i < L.owned(); ++i) {
+    sigma[i] = linear_stress(L.x[i]);
+    flow[i] = 1.0;
+  }
+  soil_of(*cs).regularise_stress(cs->sim.world);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < L.owned(); ++i)
+    worst = std::max(worst, (sigma[i] - linear_stress(L.x[i])).norm() / 1000.0);
+  EXPECT_LT(worst, 1e-9);
+}
+
+// Only the flowing soil is regularised: a particle inside the yield surface (no plastic flow)
+// keeps its stress bit for bit; a particle cut to zero stress inside a loaded block takes its
+// neighbours' stress.
+TEST(SoilPhase, StressRegularisationActsWhereTheSoilFlows) {
+  auto cs = build_from_text(kBlock, "block.yaml");
+  auto& L = cs->sim.world.layers[0];
+  auto& sigma = L.tensor("stress");
+  auto& flow = L.scalar("plastic_strain_rate");
+  const Mat3 loaded = Mat3::Identity() * -2000.0;
+  std::size_t centre = 0;
+  for (std::size_t i = 0; i < L.owned(); ++i) {
+    sigma[i] = loaded * (1.0 + 0.1 * std::sin(1e3 * L.x[i][0]));  // not linear
+    flow[i] = 0.0;
+    if ((L.x[i] - Vec<2>(0.05, 0.025)).norm() < (L.x[centre] - Vec<2>(0.05, 0.025)).norm())
+      centre = i;
+  }
+  sigma[centre].setZero();
+  const std::vector<Mat3> before(sigma.begin(), sigma.begin() + static_cast<long>(L.owned()));
+  soil_of(*cs).regularise_stress(cs->sim.world);
+  for (std::size_t i = 0; i < L.owned(); ++i)
+    if (i != centre) {
+      EXPECT_EQ(sigma[i], before[i]) << i;
+    }
+  // At least 70 % of it in one pass (its own zero carries about a fifth of the fit's weight).
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_LT(sigma[centre](a, a), -0.7 * 2000.0);
+    EXPECT_GT(sigma[centre](a, a), -1.1 * 2000.0);
+  }
 }

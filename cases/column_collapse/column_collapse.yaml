@@ -34,6 +34,10 @@ phases:
           dilatancy_angle: 0}
     viscosity: {alpha: 0.1, beta: 0}
     artificial_stress: {epsilon: 0.5, exponent: 2.55}
+    # After every step the flowing soil's stress is its neighbours' linear fit: without it the noise
+    # of the velocity divergence cuts 14 % of the flowing soil to zero stress and the volume grows
+    # 2 % (docs/VALIDATION.md, "Stress regularisation").
+    stress_regularisation: 1
     initial_stress: {model: k0}
     blocks:
       - {min: [0, 0], max: [0.2, 0.1]}

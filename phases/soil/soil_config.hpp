@@ -49,6 +49,7 @@ std::unique_ptr<SoilPhase<D>> make_soil_phase(const Config& c, World<D>& w, std:
   p.damping_until = dmp.number("until", 0.0, Range::non_negative());
   dmp.done();
   p.rigid = c.boolean("rigid", false);
+  p.stress_regularisation = c.integer("stress_regularisation", 0, Range::closed(0.0, 1000.0));
   const Config init = c.child_or_empty("initial_stress");
   const std::string kind = init.choice("model", "k0", {"k0", "none"});
   setup.k0_initial = kind == "k0";

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -38,6 +39,7 @@ struct SoilParameters {
   double density = 2000.0;                   // kg/m^3
   double young_modulus = 1e7;                // for the sound speed of the viscosity and damping
   bool rigid = false;  // a fixed porous skeleton: no motion, no stress change, no time step
+  int stress_regularisation = 0;  // every N steps the stress's Shepard mean; 0 = off
 };
 
 // The soil's start: its particles' density and the geostatic stress.
@@ -59,6 +61,8 @@ struct SoilPairForces {
 
 template <int D>
 struct SoilRates;
+template <int D>
+struct StressFit;
 
 template <int D>
 class SoilPhase final : public Phase<D>, public SolidLayer {
@@ -201,8 +205,9 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   // velocity gradient of this evaluation.
   void stress_rates(World<D>& w) {
     auto& L = w.layers[layer_];
-    if (p_.rigid) return;  // its rates stay zero
     const std::size_t n = L.owned(), n_state = state_names_.size();
+    stress_power_.assign(n, 0.0);
+    if (p_.rigid) return;  // its rates stay zero
     std::vector<double>* state[kMaxState];
     std::vector<double>* state_rate[kMaxState];
     for (std::size_t k = 0; k < n_state; ++k) {
@@ -215,6 +220,7 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
       for (std::size_t k = 0; k < count; ++k) {
         Mat3 grad = Mat3::Zero();
         grad.template topLeftCorner<D, D>() = velocity_gradient_[i0 + k];
+        stress_power_[i0 + k] = (sigma[i0 + k].array() * grad.array()).sum();
         b.strain_rate[k] = 0.5 * (grad + grad.transpose());
         b.spin[k] = 0.5 * (grad - grad.transpose());
       }
@@ -281,6 +287,44 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     auto& L = w.layers[layer_];
     shift_displacement(L, 1.0);
     record_energy(w.energy_of(layer_), w, L, w.dt);
+    const int every = p_.stress_regularisation;
+    if (every > 0 && !p_.rigid && (w.step + 1) % static_cast<std::size_t>(every) == 0)
+      regularise_stress(w);
+  }
+
+  // Stress regularisation (Nguyen et al. 2017): the stress of each flowing particle (its law's
+  // plastic strain grows, or a tension cut left it at zero) becomes the linear moving-least-squares
+  // fit of the soil's stresses in its kernel, evaluated at the particle (a Shepard mean where the
+  // kernel's neighbours cannot fix a plane). In the flow the rate form integrates the noise of the
+  // SPH velocity divergence into the mean stress, and a particle it takes into tension is cut to
+  // zero stress and carries no weight; the fit is exact for a linear stress field, and the soil
+  // inside its yield surface keeps its own stress (its elastic memory). What the change takes out
+  // of the stored elastic energy is counted as dissipated.
+  void regularise_stress(World<D>& w) {
+    auto& L = w.layers[layer_];
+    w.rebuild_neighbours();  // at the positions the step ended at
+    auto& sigma = L.tensor("stress");
+    const std::size_t n = L.owned();
+    smoothed_.resize(n);
+    const StressFit<D> dest{L, sigma, smoothed_, kernel_w<D>(w.kernel, 0.0),
+                            1.0 / kernel_h(w.kernel)};
+    run_interaction<D>(w.neighbours, layer_, L, {{layer_, &L}}, w.kernel, dest);
+    const std::string flow_name = rate_name("plastic_strain");
+    const std::vector<double>* flow = L.has_scalar(flow_name) ? &L.scalar(flow_name) : nullptr;
+    const double shear = law_->shear_modulus(), bulk = law_->bulk_modulus();
+    double before = 0.0, after = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double volume = L.m[i] / L.rho[i];
+      before += volume * elastic_density(sigma[i], shear, bulk);
+      const bool flowing = (flow && (*flow)[i] > 0.0) || sigma[i].norm() <= kStressFree;
+      if (flowing) sigma[i] = smoothed_[i];
+    }
+    after_advance(w);  // a fit of states inside the yield surface may still leave it
+    for (std::size_t i = 0; i < n; ++i)
+      after += L.m[i] / L.rho[i] * elastic_density(sigma[i], shear, bulk);
+    EnergyRecord& e = w.energy_of(layer_);
+    e.plastic += before - after;
+    e.elastic = after;
   }
 
   void start(World<D>& w) override {
@@ -351,15 +395,18 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   // of its last rate evaluation (a scheme's midpoint) act at the velocity vbar = v - s a / 2 of the
   // update v = base + s a, so that dt m vbar . a is the step's share of the kinetic energy's change
   // (Verlet's leap over two steps included). The plastic work is what the step's strain increment
-  // dt d put in at the step's mean stress that the elastic energy did not store, particle by
-  // particle at its volume now: V (dt (sigma_n + sigma_n+1) / 2 : d - (E_n+1 - E_n)), the return
-  // to the yield surface and the tension cut-off included (zero for an elastic law but for
-  // rounding); sigma_n is the stress's previous level, which every scheme leaves at the step's
-  // start value. (The elastic energy's change with the particle's volume, second order in the
-  // strain, is left to the residual.)
+  // dt d put in at the stress those forces used (the evaluation's, the discrete dual of their work)
+  // that the elastic energy did not store, particle by particle at its volume now: V (dt
+  // sigma_eval : d - (E_n+1 - E_n)), the return to the yield surface and the tension cut-off
+  // included; E_n is of the stress's previous level, which every scheme leaves at the step's start
+  // value. (The step's mean stress instead missed what a stress jump between steps, a
+  // regularisation, changed: docs/VALIDATION.md. The elastic energy's change with the particle's
+  // volume, second order in the strain, is left to the residual.)
   void record_energy(EnergyRecord& e, const World<D>& w, const ParticleSet<D>& L, double dt) {
     // A world restored without its rates evaluated again (Simulation::resume) has none to use.
-    if (forces_.size() != L.owned() || velocity_gradient_.size() != L.owned()) return;
+    if (forces_.size() != L.owned() || velocity_gradient_.size() != L.owned() ||
+        stress_power_.size() != L.owned())
+      return;
     const auto& sigma = L.tensor("stress");
     const auto& sigma_start = L.tensor(previous_name("stress"));
     const double shear = law_->shear_modulus(), bulk = law_->bulk_modulus();
@@ -373,11 +420,10 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
       s[stress] += mv.dot(f.pairs - f.viscous - f.artificial - f.wall);
       s[other] += mv.dot(L.a[i] - w.gravity - f.pairs);
       const double volume = L.m[i] / L.rho[i];
-      const MatD mean = 0.5 * (sigma[i] + sigma_start[i]).template topLeftCorner<D, D>();
       const double stored = elastic_density(sigma[i], shear, bulk);
       s[elastic] += volume * stored;
-      s[plastic] += volume * (dt * (mean.array() * velocity_gradient_[i].array()).sum() - stored +
-                              elastic_density(sigma_start[i], shear, bulk));
+      s[plastic] +=
+          volume * (dt * stress_power_[i] - stored + elastic_density(sigma_start[i], shear, bulk));
     });
     e.viscous -= dt * sum[viscous];
     e.wall += dt * sum[wall];
@@ -400,6 +446,7 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   // A thread's batch of material points for the law: a few dozen, so the scratch stays in cache
   // and costs nothing per particle.
   static constexpr std::size_t kBatch = 64, kMaxState = 8;
+  static constexpr double kStressFree = 1e-3;  // Pa: a stress cut to the apex
   struct Batch {
     std::array<Mat3, kBatch> strain_rate, spin;
     std::array<double*, kMaxState> state, state_rate;
@@ -468,11 +515,53 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   // Scratch of one rate evaluation, reused: the velocity gradient (rates -> stress rates), the
   // artificial stress (pressure -> rates), one law batch per thread.
   std::vector<MatD> velocity_gradient_, artificial_stress_;
+  std::vector<Mat3> smoothed_;  // the regularised stress, before it replaces the stress
+  // sigma : L at the last rate evaluation, the stress the pair forces used (energy record).
+  std::vector<double> stress_power_;
   std::vector<std::uint8_t> tensile_;  // 1 where the artificial stress is not zero
   std::vector<Batch> batch_;
   // The pair forces of the last rate evaluation by kind, for the energy record.
   std::vector<SoilPairForces<D>> forces_;
   double velocity_step_ = 0.0;  // s of the last velocity update v = base + s a
+};
+
+// The linear moving-least-squares fit of the soil's stress at a particle (basis 1, (x_j - x_i) / h
+// over the kernel, itself included); a Shepard mean where the moment matrix is near singular.
+template <int D>
+struct StressFit {
+  using Basis = Eigen::Matrix<double, D + 1, 1>;
+  using Moment = Eigen::Matrix<double, D + 1, D + 1>;
+  using Row = Eigen::Matrix<double, 1, 9>;
+  struct Acc {
+    Moment moment = Moment::Zero();
+    Eigen::Matrix<double, D + 1, 9> sums = Eigen::Matrix<double, D + 1, 9>::Zero();
+  };
+  const ParticleSet<D>& L;
+  const std::vector<Mat3>& sigma;
+  std::vector<Mat3>& out;
+  double w0, inv_h;
+
+  void add(Acc& a, const Basis& b, double vw, const Mat3& s) const {
+    a.moment.noalias() += vw * b * b.transpose();
+    a.sums.noalias() += vw * b * Eigen::Map<const Row>(s.data());
+  }
+  Acc initialize(std::size_t i) const {
+    Acc a;
+    add(a, Basis::Unit(0), L.m[i] / L.rho[i] * w0, sigma[i]);
+    return a;
+  }
+  void interact(Acc& a, std::size_t, const Source<D>&, std::uint32_t j, const Pair<D>& pr) const {
+    Basis b;
+    b[0] = 1.0;
+    b.template tail<D>() = -inv_h * pr.xij;
+    add(a, b, L.m[j] / L.rho[j] * pr.w, sigma[j]);
+  }
+  void update(std::size_t i, const Acc& a) const {
+    Row r = a.sums.row(0) / a.moment(0, 0);
+    const Eigen::FullPivLU<Moment> lu(a.moment);
+    if (lu.rcond() > 1e-4) r = lu.solve(Basis::Unit(0)).transpose() * a.sums;
+    out[i] = Eigen::Map<const Mat3>(r.data());
+  }
 };
 
 // The soil rates at one particle: the sums every source kind adds to, and the update.
