@@ -3,6 +3,9 @@
 // exact for a linear stress field, only where the soil flows.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
