@@ -226,6 +226,39 @@ TEST(Probes, RunOutOfTheDepositNotOfTheFilm) {
   EXPECT_NEAR(DepositFrontProbe<2>("d", 0, 0, 0.0, 1, w.dx).sample(w), 0.10, 1e-12);
 }
 
+// A deposit 0.6 m long whose surface falls from 0.3 m at the wall to 0 at its end (26.6 deg): the
+// slope over its middle third within half a degree; a flat layer reads zero; a bump on the
+// surface outside the middle third changes nothing.
+TEST(Probes, SurfaceSlopeOverTheDepositsMiddleThird) {
+  auto deposit = [](double bump_x) {
+    World<2> w;
+    w.dx = 0.01;
+    w.kernel = CubicSpline<2>(1.3 * w.dx);
+    auto& L = w.layers[w.add_layer("soil", true)];
+    for (int i = 0; i < 60; ++i) {
+      const double x = 0.005 + 0.01 * i;
+      double top = 0.3 * (1.0 - x / 0.6);
+      if (std::fabs(x - bump_x) < 0.02) top += 0.05;
+      for (int j = 0; 0.005 + 0.01 * j < top; ++j)
+        L.push_back(Vec<2>(x, 0.005 + 0.01 * j), Vec<2>::Zero(), 0.1, 1000.0);
+    }
+    return w;
+  };
+  const double expected = std::atan(0.5) * 180.0 / std::numbers::pi;
+  const World<2> w = deposit(-1.0);
+  const SurfaceSlopeProbe<2> slope("slope", 0, 0, 0.0, 0.99, 0.0, w.dx);
+  EXPECT_NEAR(slope.sample(w), expected, 0.5);
+  EXPECT_NEAR(slope.sample(deposit(0.05)), slope.sample(w), 0.1);  // the bump near the wall
+  World<2> flat;
+  flat.dx = 0.01;
+  flat.kernel = CubicSpline<2>(1.3 * flat.dx);
+  auto& F = flat.layers[flat.add_layer("soil", true)];
+  for (int i = 0; i < 60; ++i)
+    for (int j = 0; j < 5; ++j)
+      F.push_back(Vec<2>(0.005 + 0.01 * i, 0.005 + 0.01 * j), Vec<2>::Zero(), 0.1, 1000.0);
+  EXPECT_NEAR(slope.sample(flat), 0.0, 0.05);
+}
+
 // A column whose effective stress and pore pressure sum to -q except in one particle of ten
 // that is 10 % off: the normalised L2 error over the column is 0.1 / sqrt(10); a box without
 // that particle sees none.

@@ -51,6 +51,8 @@ probes:
   # of the part at least 3 particles thick.
   - {name: runout_mass, model: mass_front, layer: soil, axis: x, origin: 0, fraction: 0.99}
   - {name: runout_deposit, model: deposit_front, layer: soil, axis: x, origin: 0, min_particles: 3}
+  # The deposit's surface angle over the middle third of its extent (issue 11: against phi).
+  - {name: surface_slope, model: surface_slope, layer: soil, axis: x, origin: 0}
   - {name: plateau, model: surface_height, layer: soil, at: [0.01], band: 0.02}
   - {name: failure_angle, model: failure_line_angle, layer: soil, from: 0.02, to: 0.08}
   - {name: max_displacement, model: displacement, layer: soil}

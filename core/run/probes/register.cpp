@@ -140,6 +140,23 @@ void register_probes(ProbeRegistry<D>& r) {
       "run-out of a deposit: the end of its unbroken part at least 3 particles thick (columns "
       "one spacing wide)");
   r.add(
+      "surface_slope",
+      [horizontal](const Config& c, const World<D>& w) -> Ptr {
+        const auto layer = probe_layer(c, w);
+        const std::string axis = c.choice("axis", "x", horizontal);
+        const double origin = c.number("origin", 0.0);
+        const double fraction = c.number("fraction", 0.99, Range::half_open(0.0, 1.0));
+        const double across = D == 3 ? c.number("across", 0.0) : 0.0;
+        return std::make_unique<SurfaceSlopeProbe<D>>(c.string("name"), layer, axis[0] - 'x',
+                                                      origin, fraction, across, w.dx);
+      },
+      {ParamSpec::choice("axis", horizontal, "x", "the axis of the deposit"),
+       {"origin", "m", 0.0, -1e300, 1e300, "the deposit's rear (the back wall)"},
+       {"fraction", "-", 0.99, 0.0, 1.0, "of the mass behind the deposit's front", true},
+       {"across", "m", 0.0, -1e300, 1e300, "3D: the lines' place on the other horizontal axis"}},
+      "angle (deg) of a deposit's free surface over the middle third of its extent (from origin "
+      "to the mass front), positive where it falls away from the origin");
+  r.add(
       "pressure",
       [](const Config& c, const World<D>& w) -> Ptr {
         const auto layer = probe_layer(c, w);

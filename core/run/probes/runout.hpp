@@ -1,14 +1,17 @@
 // The run-out of a deposit along a horizontal axis, two ways (REFERENCES 3 measures the
 // deposit, not the one particle that strays furthest): the front of a fraction of the mass
-// (the leftmost 99 %), and the end of the part at least a few particles thick.
+// (the leftmost 99 %), and the end of the part at least a few particles thick; and the slope of
+// the deposit's surface over its middle third, against the friction angle.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <utility>
 #include <vector>
 
+#include "core/free_surface.hpp"
 #include "core/run/probes/probe.hpp"
 
 namespace geosph {
@@ -96,6 +99,53 @@ class DepositFrontProbe final : public Probe<D> {
   double origin_;
   int min_particles_;
   double dx_;
+};
+
+// The angle (deg) of a deposit's free surface over the middle third of its extent along `axis`:
+// from `origin` to the mass front of `fraction` of the layer, the free-surface height (kernel sum
+// of the volumes at half the bulk's, core/free_surface.hpp) on lines a spacing apart, a least-
+// squares line through them; positive where the surface falls away from the origin. In 3D the
+// lines lie at `across` on the other horizontal axis. NaN with fewer than 3 lines.
+template <int D>
+class SurfaceSlopeProbe final : public Probe<D> {
+ public:
+  SurfaceSlopeProbe(std::string name, std::size_t layer, int axis, double origin, double fraction,
+                    double across, double dx)
+      : Probe<D>(std::move(name)),
+        layer_(layer),
+        axis_(axis),
+        origin_(origin),
+        across_(across),
+        dx_(dx),
+        front_("", layer, axis, origin, fraction, dx) {}
+  double sample(const World<D>& w) const override {
+    const double extent = front_.sample(w);
+    if (!(extent > 0.0)) return NAN;
+    return std::visit([&](const auto& kernel) { return fitted(w, kernel, extent); }, w.kernel);
+  }
+
+ private:
+  template <class Kern>
+  double fitted(const World<D>& w, const Kern& kernel, double extent) const {
+    const auto& L = w.layers[layer_];
+    double n = 0, sx = 0, sz = 0, sxx = 0, sxz = 0;
+    for (double s = extent / 3.0; s <= 2.0 * extent / 3.0 + 1e-12; s += dx_) {
+      Vec<D - 1> a = Vec<D - 1>::Constant(across_);
+      a[axis_] = origin_ + s;
+      const double z = free_surface_height<D>(L, nullptr, kernel, a, dx_);
+      if (std::isnan(z)) continue;
+      n += 1, sx += s, sz += z, sxx += s * s, sxz += s * z;
+    }
+    const double det = n * sxx - sx * sx;
+    if (n < 3 || !(det > 0.0)) return NAN;
+    const double slope = (n * sxz - sx * sz) / det;
+    return -std::atan(slope) * 180.0 / std::numbers::pi;
+  }
+
+  std::size_t layer_;
+  int axis_;
+  double origin_, across_, dx_;
+  MassFrontProbe<D> front_;
 };
 
 }  // namespace geosph
