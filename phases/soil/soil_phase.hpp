@@ -39,7 +39,7 @@ struct SoilParameters {
   double density = 2000.0;                   // kg/m^3
   double young_modulus = 1e7;                // for the sound speed of the viscosity and damping
   bool rigid = false;  // a fixed porous skeleton: no motion, no stress change, no time step
-  int stress_regularisation = 0;  // every N steps the stress's Shepard mean; 0 = off
+  int stress_regularisation = 0;  // every N steps the flowing soil's stress its linear fit; 0: off
 };
 
 // The soil's start: its particles' density and the geostatic stress.
