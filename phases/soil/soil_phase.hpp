@@ -305,20 +305,34 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     w.rebuild_neighbours();  // at the positions the step ended at
     auto& sigma = L.tensor("stress");
     const std::size_t n = L.owned();
-    smoothed_.resize(n);
-    const StressFit<D> dest{L, sigma, smoothed_, kernel_w<D>(w.kernel, 0.0),
-                            1.0 / kernel_h(w.kernel)};
-    run_interaction<D>(w.neighbours, layer_, L, {{layer_, &L}}, w.kernel, dest);
     const std::string flow_name = rate_name("plastic_strain");
     const std::vector<double>* flow = L.has_scalar(flow_name) ? &L.scalar(flow_name) : nullptr;
+    flowing_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+      if ((flow && (*flow)[i] > 0.0) || sigma[i].norm() <= kStressFree)
+        flowing_.push_back(static_cast<std::uint32_t>(i));
+    smoothed_.resize(flowing_.size());
+    const StressFit<D> fit{L, sigma, kernel_w<D>(w.kernel, 0.0), 1.0 / kernel_h(w.kernel)};
+    const long count = static_cast<long>(flowing_.size());
+    std::visit(
+        [&](const auto& kernel) {
+#pragma omp parallel for schedule(dynamic, 256)
+          for (long k = 0; k < count; ++k) {
+            const std::size_t i = flowing_[static_cast<std::size_t>(k)];
+            auto acc = fit.initialize(i);
+            w.neighbours.visit(L.x[i], layer_, L.x,
+                               [&](std::uint32_t j, const Vec<D>& xij, double r2) {
+                                 if (j != i) fit.add(acc, xij, kernel.w(std::sqrt(r2)), j);
+                               });
+            smoothed_[static_cast<std::size_t>(k)] = fit.value(acc);
+          }
+        },
+        w.kernel);
     const double shear = law_->shear_modulus(), bulk = law_->bulk_modulus();
     double before = 0.0, after = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double volume = L.m[i] / L.rho[i];
-      before += volume * elastic_density(sigma[i], shear, bulk);
-      const bool flowing = (flow && (*flow)[i] > 0.0) || sigma[i].norm() <= kStressFree;
-      if (flowing) sigma[i] = smoothed_[i];
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      before += L.m[i] / L.rho[i] * elastic_density(sigma[i], shear, bulk);
+    for (std::size_t k = 0; k < flowing_.size(); ++k) sigma[flowing_[k]] = smoothed_[k];
     after_advance(w);  // a fit of states inside the yield surface may still leave it
     for (std::size_t i = 0; i < n; ++i)
       after += L.m[i] / L.rho[i] * elastic_density(sigma[i], shear, bulk);
@@ -515,7 +529,8 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
   // Scratch of one rate evaluation, reused: the velocity gradient (rates -> stress rates), the
   // artificial stress (pressure -> rates), one law batch per thread.
   std::vector<MatD> velocity_gradient_, artificial_stress_;
-  std::vector<Mat3> smoothed_;  // the regularised stress, before it replaces the stress
+  std::vector<std::uint32_t> flowing_;  // the particles the regularisation fits
+  std::vector<Mat3> smoothed_;          // their fitted stress, before it replaces theirs
   // sigma : L at the last rate evaluation, the stress the pair forces used (energy record).
   std::vector<double> stress_power_;
   std::vector<std::uint8_t> tensile_;  // 1 where the artificial stress is not zero
@@ -531,36 +546,43 @@ template <int D>
 struct StressFit {
   using Basis = Eigen::Matrix<double, D + 1, 1>;
   using Moment = Eigen::Matrix<double, D + 1, D + 1>;
-  using Row = Eigen::Matrix<double, 1, 9>;
+  using Row = Eigen::Matrix<double, 1, 6>;  // xx, yy, zz, xy, xz, yz
   struct Acc {
     Moment moment = Moment::Zero();
-    Eigen::Matrix<double, D + 1, 9> sums = Eigen::Matrix<double, D + 1, 9>::Zero();
+    Eigen::Matrix<double, D + 1, 6> sums = Eigen::Matrix<double, D + 1, 6>::Zero();
   };
   const ParticleSet<D>& L;
   const std::vector<Mat3>& sigma;
-  std::vector<Mat3>& out;
   double w0, inv_h;
 
+  static Row components(const Mat3& s) {
+    Row r;
+    r << s(0, 0), s(1, 1), s(2, 2), s(0, 1), s(0, 2), s(1, 2);
+    return r;
+  }
   void add(Acc& a, const Basis& b, double vw, const Mat3& s) const {
     a.moment.noalias() += vw * b * b.transpose();
-    a.sums.noalias() += vw * b * Eigen::Map<const Row>(s.data());
+    a.sums.noalias() += vw * b * components(s);
   }
   Acc initialize(std::size_t i) const {
     Acc a;
     add(a, Basis::Unit(0), L.m[i] / L.rho[i] * w0, sigma[i]);
     return a;
   }
-  void interact(Acc& a, std::size_t, const Source<D>&, std::uint32_t j, const Pair<D>& pr) const {
+  // Neighbour j at x_ij = x_i - x_j with kernel value w.
+  void add(Acc& a, const Vec<D>& xij, double w, std::uint32_t j) const {
     Basis b;
     b[0] = 1.0;
-    b.template tail<D>() = -inv_h * pr.xij;
-    add(a, b, L.m[j] / L.rho[j] * pr.w, sigma[j]);
+    b.template tail<D>() = -inv_h * xij;
+    add(a, b, L.m[j] / L.rho[j] * w, sigma[j]);
   }
-  void update(std::size_t i, const Acc& a) const {
+  Mat3 value(const Acc& a) const {
     Row r = a.sums.row(0) / a.moment(0, 0);
     const Eigen::FullPivLU<Moment> lu(a.moment);
     if (lu.rcond() > 1e-4) r = lu.solve(Basis::Unit(0)).transpose() * a.sums;
-    out[i] = Eigen::Map<const Mat3>(r.data());
+    Mat3 s;
+    s << r[0], r[3], r[4], r[3], r[1], r[5], r[4], r[5], r[2];
+    return s;
   }
 };
 
