@@ -90,10 +90,12 @@ TEST(ColumnCollapse, PlateauStaysAndRunOutFallsWithFriction) {
     EXPECT_GT(r->results.at("energy_plastic"), 0.5 * r->results.at("energy_potential_drop"));
   }
   // With the stress regularised, fewer than 2 % of the moved interior particles at zero stress
-  // while the soil flows (issue 11; 14 % without it).
+  // while the soil flows (issue 11; 14 % without it), and the Bui material keeps its volume
+  // within 0.5 % (+0.26 %; +2.1 % without; at phi = 30 deg it is +0.89 %, docs/VALIDATION.md).
   for (const auto* r : {&weak, &strong})
     for (double t = 0.1; t <= 0.6; t += 0.05)
       EXPECT_LT(r->report.series.at("stress_free_fraction", t), 0.02) << "t = " << t;
+  EXPECT_LT(std::fabs(weak.results.at("volume_change")), 0.005);
   // The first failure line forms steeper than the friction angle, near 45 + phi / 2.
   const double early = weak.report.series.at("failure_angle", 0.1);
   EXPECT_GT(early, 19.8);
@@ -113,11 +115,8 @@ TEST(ColumnCollapse, DISABLED_RunOutInScalingBandAndFailureLineAtMohrCoulombAngl
     EXPECT_LE(r.results.at(d), 1.8 * 0.5) << d;
   }
   EXPECT_NEAR(r.results.at("failure_angle"), 45.0 + 19.8 / 2.0, 5.0);
-  // Issue 11: with psi = 0 the volume kept within 0.5 %, and fewer than 2 % of the moved interior
-  // particles at zero stress while the soil flows.
-  EXPECT_LT(std::fabs(r.results.at("volume_change")), 0.005);
-  for (double t = 0.1; t <= 0.6; t += 0.05)
-    EXPECT_LT(r.report.series.at("stress_free_fraction", t), 0.02) << "t = " << t;
+  // (The volume and the zero-stress share, issue 11, pass since the stress regularisation: they
+  // are checked in PlateauStaysAndRunOutFallsWithFriction.)
 }
 
 // Griffiths & Lane (1999) example 1 by strength reduction, coarse (H / dx = 10): the factor of
