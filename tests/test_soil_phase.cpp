@@ -28,23 +28,60 @@ walls:
   - {name: base, holds: [soil], slip: no_slip, block: {min: [-0.02, -0.015], max: [0.12, 0.0], normal: [0, 1]}}
 )";
 
-SoilPhase<2>& soil_of(Case<2>& cs) {
+// The same block in 3D, 0.03 m across (6 particles).
+const char* kBlock3D = R"(name: block3d
+dimension: 3
+particles: {dx: 0.005}
+gravity: [0, 0, -9.81]
+time: {end: 0.01}
+domain: {min: [-0.03, -0.03, -0.03], max: [0.13, 0.06, 0.08]}
+phases:
+  - {name: soil, model: soil, density: 2000, stress_regularisation: 1,
+     law: {model: drucker_prager, young_modulus: 1.0e6, poisson_ratio: 0.3, cohesion: 0,
+           friction_angle: 30, dilatancy_angle: 0},
+     blocks: [{min: [0, 0, 0], max: [0.1, 0.03, 0.05]}]}
+walls:
+  - {name: base, holds: [soil], slip: no_slip, block: {min: [-0.02, -0.02, -0.015], max: [0.12, 0.05, 0.0], normal: [0, 0, 1]}}
+)";
+
+template <int D>
+SoilPhase<D>& soil_of(Case<D>& cs) {
   for (auto& c : cs.sim.components)
-    if (auto* s = dynamic_cast<SoilPhase<2>*>(c.get())) return *s;
+    if (auto* s = dynamic_cast<SoilPhase<D>*>(c.get())) return *s;
   throw std::logic_error("no soil phase");
 }
 
-// A stress linear in x and z, different in each component, compressive and inside the cone
-// (the law's correction would change it otherwise).
-Mat3 linear_stress(const Vec<2>& x) {
-  Mat3 s = Mat3::Identity() * -(5000.0 + 2.0e4 * x[0] + 3.0e4 * x[1]);
+// A stress linear in the coordinates, different in each component, compressive and inside the
+// cone (the law's correction would change it otherwise).
+template <int D>
+Mat3 linear_stress(const Vec<D>& x) {
+  const double slope = 2.0e4 * x[0] - 1.0e4 * x[D - 2] + 3.0e4 * x[D - 1];
+  Mat3 s = Mat3::Identity() * -(5000.0 + slope);
   for (int a = 0; a < 3; ++a)
     for (int b = a; b < 3; ++b) {
-      const double d = 50.0 * (1 + a + b) * (1.0 + 10.0 * x[0] - 20.0 * x[1]);
+      const double d = 50.0 * (1 + a + b) * (1.0 + 10.0 * x[0] - 20.0 * x[D - 1]);
       s(a, b) += d;
       s(b, a) = s(a, b);
     }
   return s;
+}
+
+// The largest error of the regularised stress against the linear field, in kPa.
+template <int D>
+double linear_field_error(Case<D>& cs) {
+  auto& L = cs.sim.world.layers[0];
+  auto& sigma = L.tensor("stress");
+  auto& flow = L.scalar("plastic_strain_rate");
+  EXPECT_GT(L.owned(), 100u);
+  for (std::size_t i = 0; i < L.owned(); ++i) {
+    sigma[i] = linear_stress<D>(L.x[i]);
+    flow[i] = 1.0;
+  }
+  soil_of(cs).regularise_stress(cs.sim.world);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < L.owned(); ++i)
+    worst = std::max(worst, (sigma[i] - linear_stress<D>(L.x[i])).norm() / 1000.0);
+  return worst;
 }
 
 // A block 0.1 m x 0.05 m (dx = 0.005: 200 particles) of cohesionless Drucker-Prager soil (phi =
@@ -84,21 +121,13 @@ TEST(SoilPhase, AStartOutsideTheYieldSurfaceIsNamed) {
 }
 
 // The linear fit reproduces a linear stress field at every flowing particle, the block's edges
-// and corners included (a Shepard mean would not: it would pull the edges towards the inside).
+// and corners included, in 2D and 3D (a Shepard mean would not: it would pull the edges towards
+// the inside).
 TEST(SoilPhase, StressRegularisationKeepsALinearField) {
-  auto cs = build_from_text(kBlock, "block.yaml");
-  auto& L = cs->sim.world.layers[0];
-  auto& sigma = L.tensor("stress");
-  auto& flow = L.scalar("plastic_strain_rate");
-  for (std::size_t i = 0; i < L.owned(); ++i) {
-    sigma[i] = linear_stress(L.x[i]);
-    flow[i] = 1.0;
-  }
-  soil_of(*cs).regularise_stress(cs->sim.world);
-  double worst = 0.0;
-  for (std::size_t i = 0; i < L.owned(); ++i)
-    worst = std::max(worst, (sigma[i] - linear_stress(L.x[i])).norm() / 1000.0);
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(linear_field_error(*build_from_text(kBlock, "block.yaml")), 1e-9);
+  auto cs3 = build_case<3>(Config::load_string(kBlock3D, "block3d.yaml"), builtin_registries<3>());
+  cs3->sim.initialize();
+  EXPECT_LT(linear_field_error(*cs3), 1e-9);
 }
 
 // Only the flowing soil is regularised: a particle inside the yield surface (no plastic flow)
@@ -119,7 +148,7 @@ TEST(SoilPhase, StressRegularisationActsWhereTheSoilFlows) {
   }
   sigma[centre].setZero();
   const std::vector<Mat3> before(sigma.begin(), sigma.begin() + static_cast<long>(L.owned()));
-  soil_of(*cs).regularise_stress(cs->sim.world);
+  soil_of<2>(*cs).regularise_stress(cs->sim.world);
   for (std::size_t i = 0; i < L.owned(); ++i)
     if (i != centre) {
       EXPECT_EQ(sigma[i], before[i]) << i;
