@@ -319,7 +319,8 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
 #pragma omp parallel for schedule(dynamic, 256)
           for (long k = 0; k < count; ++k) {
             const std::size_t i = flowing_[static_cast<std::size_t>(k)];
-            auto acc = fit.initialize(i);
+            typename StressFit<D>::Acc acc;
+            fit.add(acc, Vec<D>::Zero(), fit.w0, i);  // itself
             w.neighbours.visit(L.x[i], layer_, L.x,
                                [&](std::uint32_t j, const Vec<D>& xij, double r2) {
                                  if (j != i) fit.add(acc, xij, kernel.w(std::sqrt(r2)), j);
@@ -328,14 +329,10 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
           }
         },
         w.kernel);
-    const double shear = law_->shear_modulus(), bulk = law_->bulk_modulus();
-    double before = 0.0, after = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-      before += L.m[i] / L.rho[i] * elastic_density(sigma[i], shear, bulk);
+    const double before = elastic_energy(L);
     for (std::size_t k = 0; k < flowing_.size(); ++k) sigma[flowing_[k]] = smoothed_[k];
     after_advance(w);  // a fit of states inside the yield surface may still leave it
-    for (std::size_t i = 0; i < n; ++i)
-      after += L.m[i] / L.rho[i] * elastic_density(sigma[i], shear, bulk);
+    const double after = elastic_energy(L);
     EnergyRecord& e = w.energy_of(layer_);
     e.plastic += before - after;
     e.elastic = after;
@@ -560,21 +557,14 @@ struct StressFit {
     r << s(0, 0), s(1, 1), s(2, 2), s(0, 1), s(0, 2), s(1, 2);
     return r;
   }
-  void add(Acc& a, const Basis& b, double vw, const Mat3& s) const {
-    a.moment.noalias() += vw * b * b.transpose();
-    a.sums.noalias() += vw * b * components(s);
-  }
-  Acc initialize(std::size_t i) const {
-    Acc a;
-    add(a, Basis::Unit(0), L.m[i] / L.rho[i] * w0, sigma[i]);
-    return a;
-  }
-  // Neighbour j at x_ij = x_i - x_j with kernel value w.
-  void add(Acc& a, const Vec<D>& xij, double w, std::uint32_t j) const {
+  // Particle j at x_ij = x_i - x_j with kernel value w (the particle itself at x_ij = 0, W(0)).
+  void add(Acc& a, const Vec<D>& xij, double w, std::size_t j) const {
     Basis b;
     b[0] = 1.0;
     b.template tail<D>() = -inv_h * xij;
-    add(a, b, L.m[j] / L.rho[j] * w, sigma[j]);
+    const double vw = L.m[j] / L.rho[j] * w;
+    a.moment.noalias() += vw * b * b.transpose();
+    a.sums.noalias() += vw * b * components(sigma[j]);
   }
   Mat3 value(const Acc& a) const {
     Row r = a.sums.row(0) / a.moment(0, 0);

@@ -110,50 +110,63 @@ void register_probes(ProbeRegistry<D>& r) {
   // The horizontal axes a run-out runs along.
   const std::vector<std::string> horizontal =
       D == 2 ? std::vector<std::string>{"x"} : std::vector<std::string>{"x", "y"};
+  // The keys every deposit probe reads (its layer, a horizontal axis and the origin along it),
+  // and the mass fraction that sets a deposit's front.
+  struct DepositAxis {
+    std::size_t layer;
+    int axis;
+    double origin;
+  };
+  auto deposit_axis = [horizontal](const Config& c, const World<D>& w) {
+    const auto layer = probe_layer(c, w);
+    const int axis = c.choice("axis", "x", horizontal)[0] - 'x';
+    return DepositAxis{layer, axis, c.number("origin", 0.0)};
+  };
+  auto front_fraction = [](const Config& c) {
+    return c.number("fraction", 0.99, Range::half_open(0.0, 1.0));
+  };
+  auto deposit_params = [horizontal](std::vector<ParamSpec> more) {
+    std::vector<ParamSpec> params{
+        ParamSpec::choice("axis", horizontal, "x", "the axis of the deposit"),
+        {"origin", "m", 0.0, -1e300, 1e300, "measured from here (the back wall)"}};
+    params.insert(params.end(), more.begin(), more.end());
+    return params;
+  };
+  const ParamSpec fraction_spec{
+      "fraction", "-", 0.99, 0.0, 1.0, "of the layer's mass behind the deposit's front", true};
   r.add(
       "mass_front",
-      [horizontal](const Config& c, const World<D>& w) -> Ptr {
-        const auto layer = probe_layer(c, w);
-        const std::string axis = c.choice("axis", "x", horizontal);
-        const double origin = c.number("origin", 0.0);
-        const double fraction = c.number("fraction", 0.99, Range::half_open(0.0, 1.0));
-        return std::make_unique<MassFrontProbe<D>>(c.string("name"), layer, axis[0] - 'x', origin,
-                                                   fraction, w.dx);
+      [deposit_axis, front_fraction](const Config& c, const World<D>& w) -> Ptr {
+        const DepositAxis d = deposit_axis(c, w);
+        return std::make_unique<MassFrontProbe<D>>(c.string("name"), d.layer, d.axis, d.origin,
+                                                   front_fraction(c), w.dx);
       },
-      {ParamSpec::choice("axis", horizontal, "x", "the axis of the run-out"),
-       {"origin", "m", 0.0, -1e300, 1e300, "measured from here (the back wall)"},
-       {"fraction", "-", 0.99, 0.0, 1.0, "of the layer's mass behind the front", true}},
+      deposit_params({fraction_spec}),
       "run-out of a deposit: where the rearmost fraction (99 %) of the layer's mass ends");
   r.add(
       "deposit_front",
-      [horizontal](const Config& c, const World<D>& w) -> Ptr {
-        const auto layer = probe_layer(c, w);
-        const std::string axis = c.choice("axis", "x", horizontal);
-        const double origin = c.number("origin", 0.0);
+      [deposit_axis](const Config& c, const World<D>& w) -> Ptr {
+        const DepositAxis d = deposit_axis(c, w);
         const int min_particles = c.integer("min_particles", 3, Range::closed(1, 1000));
-        return std::make_unique<DepositFrontProbe<D>>(c.string("name"), layer, axis[0] - 'x',
-                                                      origin, min_particles, w.dx);
+        return std::make_unique<DepositFrontProbe<D>>(c.string("name"), d.layer, d.axis, d.origin,
+                                                      min_particles, w.dx);
       },
-      {ParamSpec::choice("axis", horizontal, "x", "the axis of the run-out"),
-       {"origin", "m", 0.0, -1e300, 1e300, "measured from here (the back wall)"},
-       {"min_particles", "-", 3, 1, 1000, "thickness, in particles, that still counts"}},
+      deposit_params(
+          {{"min_particles", "-", 3, 1, 1000, "thickness, in particles, that still counts"}}),
       "run-out of a deposit: the end of its unbroken part at least 3 particles thick (columns "
       "one spacing wide)");
   r.add(
       "surface_slope",
-      [horizontal](const Config& c, const World<D>& w) -> Ptr {
-        const auto layer = probe_layer(c, w);
-        const std::string axis = c.choice("axis", "x", horizontal);
-        const double origin = c.number("origin", 0.0);
-        const double fraction = c.number("fraction", 0.99, Range::half_open(0.0, 1.0));
+      [deposit_axis, front_fraction](const Config& c, const World<D>& w) -> Ptr {
+        const DepositAxis d = deposit_axis(c, w);
+        const double fraction = front_fraction(c);
         const double across = D == 3 ? c.number("across", 0.0) : 0.0;
-        return std::make_unique<SurfaceSlopeProbe<D>>(c.string("name"), layer, axis[0] - 'x',
-                                                      origin, fraction, across, w.dx);
+        return std::make_unique<SurfaceSlopeProbe<D>>(c.string("name"), d.layer, d.axis, d.origin,
+                                                      fraction, across, w.dx);
       },
-      {ParamSpec::choice("axis", horizontal, "x", "the axis of the deposit"),
-       {"origin", "m", 0.0, -1e300, 1e300, "the deposit's rear (the back wall)"},
-       {"fraction", "-", 0.99, 0.0, 1.0, "of the mass behind the deposit's front", true},
-       {"across", "m", 0.0, -1e300, 1e300, "3D: the lines' place on the other horizontal axis"}},
+      deposit_params({fraction_spec,
+                      {"across", "m", 0.0, -1e300, 1e300,
+                       "3D: the lines' place on the other horizontal axis"}}),
       "angle (deg) of a deposit's free surface over the middle third of its extent (from origin "
       "to the mass front), positive where it falls away from the origin");
   r.add(
