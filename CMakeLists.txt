@@ -20,6 +20,7 @@ option(GEOSPH_LONG_TESTS "Build the benchmarks too long for CI (ctest -L long)" 
 option(GEOSPH_FUZZ "Build the libFuzzer target for the case loader (clang; implies the sanitizers)" OFF)
 option(GEOSPH_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
 option(GEOSPH_MICRO "Build the Google Benchmark micro-benchmarks where libbenchmark is found" ON)
+option(GEOSPH_MPI "Distributed runs over MPI with Zoltan's partitioning (mpirun -np N geosph run)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -27,6 +28,16 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 if(GEOSPH_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
+endif()
+
+if(GEOSPH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  # Zoltan by its library and header: Debian's CMake config names the Scotch development files,
+  # which the library itself does not need.
+  find_library(ZOLTAN_LIBRARY NAMES trilinos_zoltan zoltan REQUIRED)
+  find_path(ZOLTAN_INCLUDE_DIR zoltan.h PATH_SUFFIXES trilinos REQUIRED)
+  # Every unit sees it (the precompiled header too), so that one header serves all.
+  add_compile_definitions(GEOSPH_MPI)
 endif()
 
 add_library(geosph_warnings INTERFACE)
@@ -109,12 +120,22 @@ add_library(geosph_loader apps/case/case_builder.cpp apps/case/plugins.cpp
 target_link_libraries(geosph_loader PUBLIC geosph_constitutive geosph_phases geosph_boundaries
   geosph_core ${CMAKE_DL_LIBS})
 
+# The distributed run (MPI transport, Zoltan's partitioning): core's Distribution over MPI.
+if(GEOSPH_MPI)
+  add_library(geosph_mpi core/distributed/mpi_distribution.cpp)
+  target_include_directories(geosph_mpi SYSTEM PRIVATE ${ZOLTAN_INCLUDE_DIR})
+  target_link_libraries(geosph_mpi PUBLIC geosph_core MPI::MPI_CXX PRIVATE ${ZOLTAN_LIBRARY})
+endif()
+
 # Case running, shared by the CLI, the benchmark and the tests.
 add_library(geosph_case apps/case/run_case.cpp apps/case/run_built.cpp
   apps/case/strength_reduction.cpp apps/compare/compare.cpp apps/seepage_failure/flow_net.cpp
   apps/seepage_failure/phreatic_line.cpp apps/seepage_failure/embankment.cpp
   apps/seepage_failure/seepage_failure.cpp apps/rainfall_slope/rainfall_slope.cpp)
 target_link_libraries(geosph_case PUBLIC geosph_loader geosph_io)
+if(GEOSPH_MPI)
+  target_link_libraries(geosph_case PUBLIC geosph_mpi)
+endif()
 
 add_executable(geosph apps/geosph/main.cpp)
 target_link_libraries(geosph PRIVATE geosph_case)
@@ -125,6 +146,29 @@ set_target_properties(geosph PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINAR
 if(GEOSPH_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# The distributed run's checks (ctest -L mpi in the MPI build): the same probes on 1, 2 and 3
+# ranks (and on a serial build's geosph, where GEOSPH_SERIAL_GEOSPH names one), a restart on
+# another rank count, and failures that stop every rank.
+if(GEOSPH_MPI)
+  set(GEOSPH_SERIAL_GEOSPH "" CACHE FILEPATH "A serial build's geosph, for the MPI tests to compare with")
+  enable_testing()
+  add_test(NAME Mpi.SheetPileSameProbesOnOneToThreeRanksAndRestartsOnThree
+           COMMAND bash tests/mpi/bit_for_bit.sh $<TARGET_FILE:geosph> cases/sheet_pile/sheet_pile.yaml
+                   0.15 0.25 ${GEOSPH_SERIAL_GEOSPH}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME Mpi.DamBreakSameProbesOnOneToThreeRanksAndRestartsOnThree
+           COMMAND bash tests/mpi/bit_for_bit.sh $<TARGET_FILE:geosph> cases/dam_break/dam_break.yaml
+                   0.15 0.25 ${GEOSPH_SERIAL_GEOSPH}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME Mpi.FailuresStopEveryRankWithOneMessage
+           COMMAND bash tests/mpi/failures.sh $<TARGET_FILE:geosph>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Mpi.SheetPileSameProbesOnOneToThreeRanksAndRestartsOnThree
+                       Mpi.DamBreakSameProbesOnOneToThreeRanksAndRestartsOnThree
+                       Mpi.FailuresStopEveryRankWithOneMessage
+                       PROPERTIES LABELS mpi TIMEOUT 600)
 endif()
 
 add_executable(geosph-bench apps/bench/main.cpp)
@@ -172,7 +216,7 @@ endif()
 # Every target built with the project's flags reuses the one precompiled header (the plugin
 # modules, position-independent, do not).
 foreach(target geosph_core geosph_io geosph_constitutive geosph_phases geosph_boundaries
-               geosph_loader geosph_case geosph geosph-bench geosph-micro fuzz_case_loader)
+               geosph_loader geosph_mpi geosph_case geosph geosph-bench geosph-micro fuzz_case_loader)
   if(TARGET ${target})
     geosph_precompiled(${target} geosph_pch)
   endif()

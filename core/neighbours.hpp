@@ -29,17 +29,24 @@ class NeighbourSearch {
   std::size_t cell_count() const { return total_; }
   const CellList& cells(std::size_t layer) const { return lists_[layer]; }
 
-  // Grid over the bounding box of every layer (over the period on a periodic axis, whose
-  // particles must lie in [min, min + length)), then one cell list per layer.
+  // Grid over the bounding box of every layer, or over [*lo, *hi] where given (a distributed
+  // run's whole domain; over the period on a periodic axis, whose particles must lie in
+  // [min, min + length)), then one cell list per layer.
   void rebuild(const std::vector<ParticleSet<D>>& layers, double support,
-               const Periodicity<D>& periodic = {}) {
+               const Periodicity<D>& periodic = {}, const Vec<D>* given_lo = nullptr,
+               const Vec<D>* given_hi = nullptr) {
     support_ = support;
     periodic_ = periodic;
     periodic_any_ = periodic.any();
     std::array<double, D> lo_a, hi_a;
     lo_a.fill(std::numeric_limits<double>::max());
     hi_a.fill(std::numeric_limits<double>::lowest());
+    for (int d = 0; given_lo && given_hi && d < D; ++d) {
+      lo_a[d] = (*given_lo)[d];
+      hi_a[d] = (*given_hi)[d];
+    }
     for (const auto& l : layers) {
+      if (given_lo && given_hi) break;
       const long n = static_cast<long>(l.x.size());
       for (int d = 0; d < D; ++d) {
         double a = lo_a[d], b = hi_a[d];
@@ -170,7 +177,9 @@ class NeighbourSearch {
     }
   }
 
-  // Counting sort by cell: the cell indices in parallel, the counts and placement in one pass each.
+  // Counting sort by cell: the cell indices in parallel, the counts and placement in one pass each;
+  // then each cell's particles by id, so that a particle's neighbours come in an order that
+  // neither the storage order nor the ranks of a distributed run change.
   void fill(const ParticleSet<D>& layer, CellList& cl) {
     const std::size_t n = layer.size();
     cl.start.assign(total_ + 1, 0);
@@ -185,6 +194,18 @@ class NeighbourSearch {
     fill_position_.assign(cl.start.begin(), cl.start.end() - 1);
     for (std::size_t i = 0; i < n; ++i)
       cl.order[fill_position_[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+    const long cells = static_cast<long>(total_);
+    const std::int64_t* id = layer.id.data();
+    std::uint32_t* order = cl.order.data();
+    // Insertion sort: a handful of particles a cell, nearly in order after a sort by cell.
+#pragma omp parallel for schedule(static)
+    for (long c = 0; c < cells; ++c)
+      for (std::uint32_t k = cl.start[c] + 1; k < cl.start[c + 1]; ++k) {
+        const std::uint32_t j = order[k];
+        std::uint32_t m = k;
+        for (; m > cl.start[c] && id[order[m - 1]] > id[j]; --m) order[m] = order[m - 1];
+        order[m] = j;
+      }
   }
 
   double support_ = 1.0;

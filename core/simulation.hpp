@@ -131,6 +131,10 @@ class Simulation {
     ++world.step;
     changes_.reset(world.layers.size());
     for (auto& c : components) c->exchange(world, changes_);
+    if (!changes_.empty() && world.distribution)
+      throw SimulationError(
+          "a boundary adds or removes particles (a reservoir, an outflow, rain), which a "
+          "distributed run does not do yet: run this case on one rank");
     if (!changes_.empty()) change_particles(changes_);
     check_state();
     sort_layers(world.step % static_cast<std::size_t>(control.sort_interval) == 0);
@@ -141,6 +145,7 @@ class Simulation {
  private:
   std::optional<Schedule<D>> schedule_;
   ParticleChanges<D> changes_;
+  std::vector<std::vector<std::size_t>> refresh_after_;  // by stage: layers whose halos to refresh
   Integrator<D> integrator_{world, components, [this] { evaluate_rates(); }};
 
   void evaluate_rates() {
@@ -157,12 +162,74 @@ class Simulation {
         if (xsph) xsph[i].setZero();
       }
     }
-    for (auto& st : schedule().stages) st.run(world);
+    const auto& stages = schedule().stages;
+    if (world.distribution && refresh_after_.size() != stages.size()) plan_halo_refreshes();
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+      stages[k].run(world);
+      if (!world.distribution) continue;
+      for (std::size_t l : refresh_after_[k]) world.distribution->refresh_halos(world, l);
+    }
+  }
+
+  // After each stage, the layers whose fields it wrote and a later stage reads at neighbours:
+  // their halo copies are refreshed there in a distributed run. A field read at neighbours that
+  // the particle store does not carry (a component's own scratch) cannot travel: refused.
+  void plan_halo_refreshes() {
+    const auto& stages = schedule_->stages;
+    refresh_after_.assign(stages.size(), {});
+    auto layer_of = [&](const std::string& key) -> std::optional<std::size_t> {
+      const std::string name = key.substr(0, key.find('.'));
+      for (std::size_t l = 0; l < world.layers.size(); ++l)
+        if (world.layers[l].name() == name) return l;
+      return std::nullopt;
+    };
+    auto carried = [&](std::size_t l, const std::string& field) {
+      const auto& L = world.layers[l];
+      for (const char* core : {"x", "v", "a", "m", "rho", "drho", "p", "id"})
+        if (field == core) return true;
+      return L.has_scalar(field) || L.has_vector(field) || L.has_tensor(field);
+    };
+    for (std::size_t k = 0; k < stages.size(); ++k) {
+      std::set<std::size_t> written;
+      for (const auto& key : stages[k].writes)
+        if (const auto l = layer_of(key)) written.insert(*l);
+      for (std::size_t l : written) {
+        bool read_later = false;
+        for (std::size_t j = k + 1; j < stages.size() && !read_later; ++j)
+          for (const auto& key : stages[j].neighbour_reads)
+            if (layer_of(key) == l) read_later = true;
+        if (read_later) refresh_after_[k].push_back(l);
+      }
+      for (const auto& key : stages[k].neighbour_reads) {
+        const auto l = layer_of(key);
+        const std::string field = key.substr(key.find('.') + 1);
+        if (l && !carried(*l, field))
+          throw SimulationError("stage '" + stages[k].name + "' reads " + key +
+                                " at neighbours, which its component keeps outside the particle "
+                                "store: a distributed run cannot refresh it yet (run on one rank)");
+      }
+    }
   }
 
   void sort_layers(bool resort) {
+    if (world.distribution && resort) {
+      // Owned particles only, on the grid of the whole domain: each one's cell is its key.
+      auto& dist = *world.distribution;
+      dist.balance(world);
+      Vec<D> lo, hi;
+      dist.bounds(world, lo, hi);
+      world.neighbours.rebuild(world.layers, kernel_support(world.kernel), world.periodic, &lo,
+                               &hi);
+      for (std::size_t l = 0; l < world.layers.size(); ++l) {
+        auto& L = world.layers[l];
+        L.permute(world.neighbours.cell_order(l));
+        std::vector<std::size_t> cells(L.size());
+        for (std::size_t i = 0; i < L.size(); ++i) cells[i] = world.neighbours.cell_index(L.x[i]);
+        dist.sorted(world, l, cells);
+      }
+    }
     world.rebuild_neighbours();
-    if (!resort) return;
+    if (!resort || world.distribution) return;
     for (std::size_t l = 0; l < world.layers.size(); ++l)
       world.layers[l].permute(world.neighbours.cell_order(l));
     world.rebuild_neighbours();

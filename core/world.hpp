@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/distribution.hpp"
 #include "core/energy.hpp"
 #include "core/kernel.hpp"
 #include "core/neighbours.hpp"
@@ -36,6 +37,11 @@ struct World {
   double t = 0.0, dt = 0.0;
   std::size_t step = 0;
   std::vector<EnergyRecord> energy;  // by layer, where a phase keeps one (energy_of)
+  // The ranks of a distributed run (null: one process owns every particle).
+  std::shared_ptr<Distribution<D>> distribution;
+
+  // The largest of every rank's v (v itself in a serial run): time-step limits.
+  double max_over_ranks(double v) const { return distribution ? distribution->max(v) : v; }
 
   EnergyRecord& energy_of(std::size_t layer) {
     if (energy.size() <= layer) energy.resize(layer + 1);
@@ -59,12 +65,25 @@ struct World {
       if (l.name() == name) return true;
     return false;
   }
+  // Particles of every layer, on every rank (halo copies not counted).
   std::size_t particle_count() const {
     std::size_t n = 0;
-    for (const auto& l : layers) n += l.size();
+    for (const auto& l : layers) n += l.owned();
+    if (distribution) n = static_cast<std::size_t>(distribution->sum(static_cast<double>(n)));
     return n;
   }
-  void rebuild_neighbours() { neighbours.rebuild(layers, kernel_support(kernel), periodic); }
+  // The cell grid at the particles' positions; on a distributed run, the halo copies first and a
+  // grid over the whole domain, the same on every rank (so pairs are summed in the same order).
+  void rebuild_neighbours() {
+    if (!distribution) {
+      neighbours.rebuild(layers, kernel_support(kernel), periodic);
+      return;
+    }
+    Vec<D> lo, hi;
+    distribution->bounds(*this, lo, hi);
+    distribution->make_halos(*this);
+    neighbours.rebuild(layers, kernel_support(kernel), periodic, &lo, &hi);
+  }
 
   // Moved particles that left through a periodic face enter through the other one. Between
   // steps only: within a step a particle may lie just outside the period (the search allows it).

@@ -4,10 +4,14 @@
 #include <sys/resource.h>
 
 #include <filesystem>
+#include <optional>
 
 #include "apps/case/wait_policy.hpp"
 #include "core/run/io/atomic_file.hpp"
 #include "core/run/io/output_folder.hpp"
+#ifdef GEOSPH_MPI
+#include "core/distributed/mpi_distribution.hpp"
+#endif
 
 namespace geosph {
 
@@ -20,14 +24,32 @@ CaseOutcome run_built_case(Case<D>& cs, const CaseRequest& rq) {
   cs.options.quiet = rq.quiet;
   cs.options.restart_file = rq.restart;
   cs.options.force = rq.force;
-  const OutputFolder folder(out.out_dir, cs.name, output_folder_use(rq));
-  cs.options.run_id = folder.run_id();
-  cs.options.resolved_text = "# run " + folder.run_id() + "\n" + cs.options.resolved_text;
-  write_text_atomically(
-      (std::filesystem::path(out.out_dir) / (cs.name + ".resolved.yaml")).string(),
-      cs.options.resolved_text);
+  // A distributed run's first rank owns the folder and writes every file.
+  const bool root = !cs.sim.world.distribution || cs.sim.world.distribution->rank() == 0;
+  std::optional<OutputFolder> folder;
+  auto take_folder = [&] {
+    folder.emplace(out.out_dir, cs.name, output_folder_use(rq));
+    cs.options.run_id = folder->run_id();
+    cs.options.resolved_text = "# run " + folder->run_id() + "\n" + cs.options.resolved_text;
+    write_text_atomically(
+        (std::filesystem::path(out.out_dir) / (cs.name + ".resolved.yaml")).string(),
+        cs.options.resolved_text);
+  };
+#ifdef GEOSPH_MPI
+  if (cs.sim.world.distribution)
+    MpiSession::on_first_rank(take_folder);
+  else
+    take_folder();
+#else
+  take_folder();
+#endif
   Runner<D> runner(cs.sim, cs.probes, cs.options);
   out.report = runner.run();
+  JsonObject distribution;  // collective: every rank takes part
+  if (cs.sim.world.distribution)
+    for (const auto& [k, v] : cs.sim.world.distribution->statistics(cs.sim.world))
+      distribution.set(k, v);
+  if (!root) return out;
   const auto& rep = out.report;
   JsonObject results;
   for (std::size_t k = 0; k < rep.series.names.size(); ++k) {
@@ -39,7 +61,8 @@ CaseOutcome run_built_case(Case<D>& cs, const CaseRequest& rq) {
   for (const auto& [k, v] : out.results) results.set(k, v);
   auto& s = out.summary;
   s.set("case", cs.name);
-  s.set("run_id", folder.run_id());
+  s.set("run_id", cs.options.run_id);
+  if (cs.sim.world.distribution) s.set("distribution", distribution);
   s.set("dimension", static_cast<double>(D));
   s.set("particles", static_cast<double>(rep.particles));
   s.set("steps", static_cast<double>(rep.steps));

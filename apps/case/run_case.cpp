@@ -13,6 +13,9 @@
 #include "apps/seepage_failure/seepage_failure.hpp"
 #include "core/run/io/atomic_file.hpp"
 #include "core/run/memory.hpp"
+#ifdef GEOSPH_MPI
+#include "core/distributed/mpi_distribution.hpp"
+#endif
 
 namespace geosph {
 
@@ -22,6 +25,9 @@ template <int D>
 CaseOutcome run_dim(const Config& root, const CaseRequest& rq) {
   const Registries<D> registries = case_registries<D>(root, builtin_registries<D>());
   auto cs = build_case<D>(root, registries);
+#ifdef GEOSPH_MPI
+  cs->sim.world.distribution = make_mpi_distribution<D>();
+#endif
   return run_built_case<D>(*cs, rq);
 }
 

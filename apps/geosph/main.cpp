@@ -20,6 +20,9 @@
 #include "core/config.hpp"
 #include "core/run/runner.hpp"
 #include "core/simulation.hpp"
+#ifdef GEOSPH_MPI
+#include "core/distributed/mpi_distribution.hpp"
+#endif
 
 namespace {
 
@@ -138,8 +141,32 @@ int compare_command(int argc, char** argv) {
 
 }  // namespace
 
+namespace {
+// A run-time failure: on a distributed run every rank stops at once, the message naming the rank
+// where it happened (the others may be waiting for it in an exchange).
+int failed(int code, const char* what, const char* message) {
+#ifdef GEOSPH_MPI
+  if (geosph::MpiSession::ranks() > 1) {
+    std::fprintf(stderr, "geosph: rank %d of %d: %s%s\n", geosph::MpiSession::rank(),
+                 geosph::MpiSession::ranks(), what, message);
+    geosph::MpiSession::abort_all(code);
+  }
+#endif
+  std::fprintf(stderr, "geosph: %s%s\n", what, message);
+  return code;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   geosph::start_with_passive_waits(argv);
+#ifdef GEOSPH_MPI
+  const geosph::MpiSession mpi(argc, argv);
+  if (geosph::MpiSession::ranks() > 1 && (argc < 2 || std::strcmp(argv[1], "run") != 0)) {
+    if (geosph::MpiSession::rank() == 0)
+      std::fprintf(stderr, "geosph: only 'geosph run' runs on several ranks (mpirun -np N)\n");
+    return 2;
+  }
+#endif
   // HDF5 closes what is still open at exit; after a failed write (a full disk) that crashed
   // (exit 139). Every file geosph writes is closed before it exits.
   H5dont_atexit();
@@ -246,6 +273,9 @@ int main(int argc, char** argv) {
     }
     const auto out =
         states.empty() ? geosph::run_case(rq) : geosph::run_rainfall_slope_states(rq, states);
+#ifdef GEOSPH_MPI
+    if (geosph::MpiSession::rank() > 0) return 0;
+#endif
     if (!rq.quiet) std::printf("wrote %s\n%s\n", out.out_dir.c_str(), out.summary.str().c_str());
     if (out.results.count("rainfall_slope.time_to_failure") || !states.empty()) {
       plot_script("geosph_rainfall_plot.py", out.out_dir, rq.quiet,
@@ -259,21 +289,23 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const geosph::ConfigError& e) {
+    // Every rank read the same case and stops at the same error: the first says it.
+#ifdef GEOSPH_MPI
+    if (geosph::MpiSession::rank() > 0) return 2;
+#endif
     std::fprintf(stderr, "geosph: %s\n", e.what());
     return 2;
   } catch (const geosph::Interrupted& e) {
+#ifdef GEOSPH_MPI
+    if (geosph::MpiSession::rank() > 0) return 130;
+#endif
     std::fprintf(stderr, "\ngeosph: %s\n", e.what());
     return 130;
   } catch (const geosph::SimulationError& e) {
-    std::fprintf(stderr, "geosph: run stopped: %s\n", e.what());
-    return 1;
+    return failed(1, "run stopped: ", e.what());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "geosph: error: %s\n", e.what());
-    return 1;
+    return failed(1, "error: ", e.what());
   } catch (...) {
-    std::fprintf(stderr,
-                 "geosph: error: an exception that is not a std::exception (thrown by a "
-                 "plugin?)\n");
-    return 1;
+    return failed(1, "error: ", "an exception that is not a std::exception (thrown by a plugin?)");
   }
 }

@@ -93,11 +93,14 @@ class Runner {
 
   RunReport run() {
     namespace fs = std::filesystem;
-    fs::create_directories(opt_.out_dir);
+    auto& w = sim_.world;
+    // A distributed run's outputs come from its first rank, which gathers the world for them.
+    root_ = !w.distribution || w.distribution->rank() == 0;
+    if (!root_) opt_.quiet = true;
+    if (root_) fs::create_directories(opt_.out_dir);
     base_ = (fs::path(opt_.out_dir) / opt_.case_name).string();
     for (const auto& p : probes_) report_.series.names.push_back(p->name());
     report_.series.values.resize(probes_.size());
-    auto& w = sim_.world;
     report_.particles = w.particle_count();
     const bool restart = !opt_.restart_file.empty();
     if (restart) {
@@ -148,7 +151,10 @@ class Runner {
           checkpoint();
         }
         progress(start, false);
-        if (detail::stop_signal) {
+        // Every rank stops at the same step, where any of them was signalled.
+        const double signalled = w.max_over_ranks(static_cast<double>(detail::stop_signal));
+        if (signalled > 0) {
+          detail::stop_signal = static_cast<int>(signalled);
           checkpoint();
           finish();
           std::ostringstream os;
@@ -172,9 +178,10 @@ class Runner {
                             ? "no checkpoint was written"
                             : "the last good checkpoint is " + report_.last_checkpoint));
     } catch (...) {
-      // Keep what the run reached for inspection, then report the failure.
+      // Keep what the run reached for inspection, then report the failure (not where the other
+      // ranks of a distributed run may not be there to gather it).
       try {
-        frame();
+        if (!w.distribution) frame();
         finish();
       } catch (...) {
       }
@@ -212,6 +219,7 @@ class Runner {
   }
 
   void start_outputs() {
+    if (!root_) return;
     if (opt_.vtk) pvd_.emplace(base_ + ".pvd", opt_.run_id);
     if (opt_.hdf5)
       h5_ = std::make_unique<Hdf5Writer>(base_ + ".h5", opt_.case_text, opt_.resolved_text, D);
@@ -245,8 +253,10 @@ class Runner {
       if (w.energy[l].kept && it != state.end()) from_numbers(it->second, w.energy[l]);
     }
     report_.frames = static_cast<int>(frame_times_.size());
+    if (w.distribution) w.distribution->balance(w);  // every rank read the whole checkpoint
     w.rebuild_neighbours();
     sim_.resume();
+    if (!root_) return;
 
     // probes.csv: keep the rows up to the checkpoint, in memory too (for the results).
     std::vector<std::string> kept;
@@ -295,9 +305,22 @@ class Runner {
     return name.str();
   }
 
-  void sample() {
+  // The world the outputs read: a distributed run's gathered on its first rank (null elsewhere).
+  World<D>* output_world() {
     auto& w = sim_.world;
-    report_.series.t.push_back(w.t);
+    if (!w.distribution) return &w;
+    gathered_ = w.distribution->gather(w);
+    return root_ ? &gathered_ : nullptr;
+  }
+
+  void sample() {
+    World<D>* view = output_world();
+    report_.series.t.push_back(sim_.world.t);
+    if (!view) {
+      for (auto& v : report_.series.values) v.push_back(NAN);
+      return;
+    }
+    auto& w = *view;
     csv_ << std::setprecision(17) << w.t;
     for (std::size_t k = 0; k < probes_.size(); ++k) {
       const double v = probes_[k]->sample(w);
@@ -314,9 +337,11 @@ class Runner {
   }
 
   void frame() {
-    auto& w = sim_.world;
+    const World<D>* view = output_world();
     const int f = report_.frames++;
-    frame_times_.push_back(w.t);
+    frame_times_.push_back(sim_.world.t);
+    if (!view) return;
+    const auto& w = *view;
     if (pvd_) {
       for (std::size_t l = 0; l < w.layers.size(); ++l) {
         write_vtp<D>((std::filesystem::path(opt_.out_dir) / vtp_name(l, f)).string(), w.layers[l],
@@ -330,7 +355,15 @@ class Runner {
 
   void checkpoint() {
     namespace fs = std::filesystem;
-    const auto& w = sim_.world;
+    const World<D>* view = output_world();
+    const fs::path dir = fs::path(opt_.out_dir) / "checkpoints";
+    char name[64];
+    std::snprintf(name, sizeof name, "_step%010zu.h5", sim_.world.step);
+    if (!view) {
+      report_.last_checkpoint = (dir / (opt_.case_name + name)).string();  // the first rank's
+      return;
+    }
+    const auto& w = *view;
     StateMap state;
     for (const auto& c : sim_.components) c->save_state(state);
     state["runner.next_probe"] = {next_probe_};
@@ -339,10 +372,7 @@ class Runner {
     state["runner.frame_times"] = frame_times_;
     for (std::size_t l = 0; l < w.energy.size(); ++l)
       if (w.energy[l].kept) state["energy." + w.layers[l].name()] = to_numbers(w.energy[l]);
-    const fs::path dir = fs::path(opt_.out_dir) / "checkpoints";
     fs::create_directories(dir);
-    char name[64];
-    std::snprintf(name, sizeof name, "_step%010zu.h5", w.step);
     const fs::path path = dir / (opt_.case_name + name);
     write_checkpoint<D>(path.string(), w, state, opt_.case_text, physics_of(opt_.resolved_text),
                         opt_.run_id);
@@ -395,6 +425,8 @@ class Runner {
   double next_probe_ = 0.0, next_frame_ = 0.0, next_checkpoint_ = INFINITY;
   double t_start_ = 0.0;
   std::chrono::steady_clock::time_point last_progress_;
+  bool root_ = true;
+  World<D> gathered_;  // a distributed run's whole world at the last output (first rank)
 };
 
 }  // namespace geosph

@@ -185,13 +185,16 @@ class FluidPhase final : public Phase<D>, public FluidLayer {
 
   double max_dt(const World<D>& w) const override {
     const auto& L = w.layers[layer_];
-    const auto [v_max, a_max] = max_speed_and_acceleration(L);
+    const auto [v_here, a_here] = max_speed_and_acceleration(L);
+    // Every rank's largest, so that each takes the step a serial run would.
+    const double v_max = w.max_over_ranks(v_here), a_max = w.max_over_ranks(a_here);
+    const double c_max = w.max_over_ranks(c_max_);
     const double h = kernel_h(w.kernel);
-    const double dt_cfl = h / (c_max_ + v_max);
+    const double dt_cfl = h / (c_max + v_max);
     const double dt_force = a_max > 0.0 ? std::sqrt(h / a_max) : dt_cfl;
     // Artificial viscosity acts as nu = alpha c h / (2 (D + 2)); explicit diffusion needs
     // dt < h^2 / (2 D nu) with a margin.
-    const double nu = params_.alpha * c_max_ * h / (2.0 * (D + 2));
+    const double nu = params_.alpha * c_max * h / (2.0 * (D + 2));
     const double dt_visc = nu > 0.0 ? 0.25 * h * h / (D * nu) : dt_cfl;
     return std::min({dt_cfl, dt_force, dt_visc});
   }
