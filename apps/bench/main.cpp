@@ -13,6 +13,9 @@
 
 #include "apps/case/case_builder.hpp"
 #include "apps/case/wait_policy.hpp"
+#ifdef GEOSPH_MPI
+#include "core/distributed/mpi_distribution.hpp"
+#endif
 
 using namespace geosph;
 
@@ -21,6 +24,7 @@ namespace {
 struct Run {
   double wall = 0.0, setup = 0.0, particles = 0.0, moving = 0.0, pairs = 0.0, t = 0.0;
   std::string name;
+  std::string distribution;  // a distributed run's statistics, as JSON members
 };
 
 template <int D>
@@ -28,26 +32,37 @@ Run bench(const Config& root, int steps, bool count_pairs) {
   auto cs = build_case<D>(root, builtin_registries<D>());
   auto& sim = cs->sim;
   auto& w = sim.world;
+#ifdef GEOSPH_MPI
+  w.distribution = make_mpi_distribution<D>();
+#endif
   const auto t0 = std::chrono::steady_clock::now();
   sim.initialize();
   const auto t1 = std::chrono::steady_clock::now();
   for (int s = 0; s < steps; ++s) sim.step();
-  const auto t2 = std::chrono::steady_clock::now();
+  // The slowest rank's time (the others waited for it at the next exchange).
+  const double wall = w.max_over_ranks(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
   Run r;
   r.name = cs->name;
-  r.wall = std::chrono::duration<double>(t2 - t1).count();
+  r.wall = wall;
   r.setup = std::chrono::duration<double>(t1 - t0).count();
   r.particles = static_cast<double>(w.particle_count());
   r.t = w.t;
   // Pair visits per step: every moving particle against each layer (what the loops walk).
   for (std::size_t l = 0; l < w.layers.size(); ++l) {
     if (!w.integrated[l]) continue;
-    r.moving += static_cast<double>(w.layers[l].size());
+    r.moving += static_cast<double>(w.layers[l].owned());
     if (!count_pairs) continue;
-    for (std::size_t i = 0; i < w.layers[l].size(); ++i)
+    for (std::size_t i = 0; i < w.layers[l].owned(); ++i)
       for (std::size_t src = 0; src < w.layers.size(); ++src)
         w.neighbours.visit(w.layers[l].x[i], src, w.layers[src].x,
                            [&](std::uint32_t, const Vec<D>&, double) { r.pairs += 1.0; });
+  }
+  if (w.distribution) {
+    r.moving = w.distribution->sum(r.moving);
+    r.pairs = w.distribution->sum(r.pairs);
+    for (const auto& [k, v] : w.distribution->statistics(w))
+      r.distribution += ", \"" + k + "\": " + std::to_string(v);
   }
   return r;
 }
@@ -76,6 +91,14 @@ int usage() {
 // a shared machine falls on all of them alike; each line reports the fastest of its repeats.
 int main(int argc, char** argv) {
   geosph::start_with_passive_waits(argv);
+#ifdef GEOSPH_MPI
+  const MpiSession mpi(argc, argv);
+  const bool print = MpiSession::rank() == 0;
+  const int ranks = MpiSession::ranks();
+#else
+  const bool print = true;
+  const int ranks = 1;
+#endif
   std::string file;
   std::vector<std::string> overrides;
   int steps = 200, repeat = 1;
@@ -128,21 +151,22 @@ int main(int argc, char** argv) {
       const double mpps = b.moving * steps / b.wall;
       std::string runs;
       for (double w : walls[k]) runs += (runs.empty() ? "" : ", ") + std::to_string(w);
-      std::printf(
-          "{\"case\": \"%s\", \"particles\": %.0f, \"moving_particles\": %.0f, \"threads\": %d, "
-          "\"steps\": %d, \"wall_seconds\": %.3f, \"setup_seconds\": %.3f, "
-          "\"particle_steps_per_second\": %.4g, \"particle_steps_per_second_per_core\": %.4g, "
-          "\"moving_particle_steps_per_second\": %.4g, "
-          "\"moving_particle_steps_per_second_per_core\": %.4g, "
-          "\"neighbours_per_particle\": %.2f, \"ns_per_pair\": %.3f, \"peak_rss_mb\": %.1f, "
-          "\"bytes_per_particle\": %.0f, \"t\": %.5g, \"repeats\": %d, \"wall_seconds_runs\": "
-          "[%s], "
-          "\"speedup_over_first\": %.3f, \"omp_wait_policy\": \"%s\"}\n",
-          b.name.c_str(), b.particles, b.moving, threads[k], steps, b.wall, b.setup, pps,
-          pps / threads[k], mpps, mpps / threads[k], pairs / b.moving,
-          b.wall * 1e9 / (pairs * steps), ru.ru_maxrss / 1024.0,
-          ru.ru_maxrss * 1024.0 / b.particles, b.t, repeat, runs.c_str(), best[0].wall / b.wall,
-          geosph::wait_policy().c_str());
+      if (print)
+        std::printf(
+            "{\"case\": \"%s\", \"particles\": %.0f, \"moving_particles\": %.0f, \"threads\": %d, "
+            "\"steps\": %d, \"wall_seconds\": %.3f, \"setup_seconds\": %.3f, "
+            "\"particle_steps_per_second\": %.4g, \"particle_steps_per_second_per_core\": %.4g, "
+            "\"moving_particle_steps_per_second\": %.4g, "
+            "\"moving_particle_steps_per_second_per_core\": %.4g, "
+            "\"neighbours_per_particle\": %.2f, \"ns_per_pair\": %.3f, \"peak_rss_mb\": %.1f, "
+            "\"bytes_per_particle\": %.0f, \"t\": %.5g, \"repeats\": %d, \"wall_seconds_runs\": "
+            "[%s], "
+            "\"speedup_over_first\": %.3f, \"omp_wait_policy\": \"%s\"%s}\n",
+            b.name.c_str(), b.particles, b.moving, threads[k], steps, b.wall, b.setup, pps,
+            pps / (threads[k] * ranks), mpps, mpps / (threads[k] * ranks), pairs / b.moving,
+            b.wall * 1e9 / (pairs * steps), ru.ru_maxrss / 1024.0,
+            ru.ru_maxrss * 1024.0 / b.particles, b.t, repeat, runs.c_str(), best[0].wall / b.wall,
+            geosph::wait_policy().c_str(), b.distribution.c_str());
     }
     return 0;
   } catch (const std::exception& e) {

@@ -231,7 +231,7 @@ class MpiDistribution final : public Distribution<D> {
       const double most = max(load), mean = sum(load) / ranks_;
       partition = mean > 0.0 && most > options_.imbalance * mean;
     }
-    if (partition) repartition(w, weights);
+    if (partition && ranks_ > 1) repartition(w, weights);
   }
 
   std::vector<std::pair<std::string, double>> statistics(const World<D>& w) const override {
@@ -268,13 +268,20 @@ class MpiDistribution final : public Distribution<D> {
     }
     MPI_Allgather(mine.data(), 2 * D, MPI_DOUBLE, boxes.data(), 2 * D, MPI_DOUBLE, MPI_COMM_WORLD);
     const double reach = kernel_support(w.kernel);
+    // Only the ranks whose box comes within a support of this one's can need a copy.
+    std::vector<int> near_ranks;
+    for (int r = 0; r < ranks_; ++r) {
+      const double* box = boxes.data() + 2 * D * r;
+      bool near = r != rank_ && box[0] <= box[D];  // not a rank with no particles
+      for (int d = 0; d < D && near; ++d)
+        near = box[d] - reach < hi[d] && box[D + d] + reach > lo[d];
+      if (near) near_ranks.push_back(r);
+    }
     send_.assign(w.layers.size(), std::vector<std::vector<std::size_t>>(ranks_));
     for (std::size_t l = 0; l < w.layers.size(); ++l) {
       auto& L = w.layers[l];
-      for (int r = 0; r < ranks_; ++r) {
-        if (r == rank_) continue;
+      for (int r : near_ranks) {
         const double* box = boxes.data() + 2 * D * r;
-        if (box[0] > box[D]) continue;  // a rank with no particles
         for (std::size_t i = 0; i < L.size(); ++i) {
           bool near = true;
           for (int d = 0; d < D && near; ++d)
