@@ -162,11 +162,23 @@ if(GEOSPH_MPI)
            COMMAND bash tests/mpi/bit_for_bit.sh $<TARGET_FILE:geosph> cases/dam_break/dam_break.yaml
                    0.15 0.25 ${GEOSPH_SERIAL_GEOSPH}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME Mpi.ColumnCollapseSameProbesOnOneToThreeRanksAndRestartsOnThree
+           COMMAND bash tests/mpi/bit_for_bit.sh $<TARGET_FILE:geosph>
+                   cases/column_collapse/column_collapse.yaml 0.1 0.15 "${GEOSPH_SERIAL_GEOSPH}"
+                   --set particles.dx=0.005
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME Mpi.SubmergedSoilSameProbesOnOneToThreeRanksAndRestartsOnThree
+           COMMAND bash tests/mpi/bit_for_bit.sh $<TARGET_FILE:geosph>
+                   cases/submerged_soil/submerged_soil.yaml 0.05 0.08 "${GEOSPH_SERIAL_GEOSPH}"
+                   --set particles.dx=0.02
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME Mpi.FailuresStopEveryRankWithOneMessage
            COMMAND bash tests/mpi/failures.sh $<TARGET_FILE:geosph>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(Mpi.SheetPileSameProbesOnOneToThreeRanksAndRestartsOnThree
                        Mpi.DamBreakSameProbesOnOneToThreeRanksAndRestartsOnThree
+                       Mpi.ColumnCollapseSameProbesOnOneToThreeRanksAndRestartsOnThree
+                       Mpi.SubmergedSoilSameProbesOnOneToThreeRanksAndRestartsOnThree
                        Mpi.FailuresStopEveryRankWithOneMessage
                        PROPERTIES LABELS mpi TIMEOUT 600)
 endif()

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/exact_sum.hpp"
 #include "core/vec.hpp"
 
 namespace geosph {
@@ -26,6 +27,8 @@ class Distribution {
   // Collective: the same number on every rank.
   virtual double max(double v) const = 0;
   virtual double sum(double v) const = 0;  // exact for whole numbers (counts) only
+  // Every rank's exact sums added, in place: the same on every rank, whatever the partition.
+  virtual void sum_exactly(std::vector<ExactSum>& sums) const = 0;
 
   // Collective. Drops the halo copies and moves particles to the ranks of a new partition where
   // the load asks for it (always on the first call, which also splits the whole world that every

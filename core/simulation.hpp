@@ -203,7 +203,15 @@ class Simulation {
       for (const auto& key : stages[k].neighbour_reads) {
         const auto l = layer_of(key);
         const std::string field = key.substr(key.find('.') + 1);
-        if (l && !carried(*l, field))
+        // A per-particle stage computes its scratch at the halo copies too (from their own
+        // fields, current there): only a sum over neighbours cannot be had at a copy.
+        bool per_particle_scratch = false;
+        for (std::size_t j = 0; j < k; ++j)
+          if (stages[j].sources.empty() &&
+              std::find(stages[j].writes.begin(), stages[j].writes.end(), key) !=
+                  stages[j].writes.end())
+            per_particle_scratch = true;
+        if (l && !carried(*l, field) && !per_particle_scratch)
           throw SimulationError("stage '" + stages[k].name + "' reads " + key +
                                 " at neighbours, which its component keeps outside the particle "
                                 "store: a distributed run cannot refresh it yet (run on one rank)");
@@ -238,6 +246,9 @@ class Simulation {
   double next_dt() const {
     double dt = control.dt_max;
     for (const auto& c : components) dt = std::min(dt, control.cfl * c->max_dt(world));
+    // The smallest of every rank's (each component's limit is a least over its particles; a
+    // limit that is not, like the water's, takes its maxima over the ranks itself).
+    dt = -world.max_over_ranks(-dt);
     if (!(dt >= control.dt_min)) {
       std::ostringstream os;
       os << "time step collapsed to " << dt << " s (below " << control.dt_min << ") at step "

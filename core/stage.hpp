@@ -20,6 +20,8 @@ struct Stage {
   std::vector<std::string> neighbour_reads;  // "layer.field" read at neighbouring particles
   std::vector<std::string> reads;            // "layer.field" read at the particle itself
   std::vector<std::string> writes;           // "layer.field" or "<component>.<scratch>"
+  // A stage without sources writes its fields for every particle of the layer, halo copies
+  // included ([0, size)), so that a distributed run has them at the copies without an exchange.
   std::function<void(World<D>&)> run;
 
   // The stage sums over the particles of `layer`, reading these of their fields.

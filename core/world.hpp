@@ -12,6 +12,7 @@
 #include "core/energy.hpp"
 #include "core/kernel.hpp"
 #include "core/neighbours.hpp"
+#include "core/parallel.hpp"
 #include "core/particle_changes.hpp"
 #include "core/particles.hpp"
 #include "core/periodic.hpp"
@@ -104,6 +105,33 @@ struct World {
     }
   }
 };
+
+// Sums of K numbers over particles [0, n) of a layer's owned ones, add(i, sums) adding particle
+// i's: in fixed chunks on one process (the same on any thread count); exactly, over every rank,
+// in a distributed run (the same on any number of ranks; the last bits may differ from the
+// chunks').
+template <std::size_t K, int D, class Add>
+std::array<double, K> sums_over_ranks(const World<D>& w, std::size_t n, Add add) {
+  if (!w.distribution) return chunked_sums<K>(n, add);
+  std::vector<ExactSum> total(K);
+  const long count = static_cast<long>(n);
+#pragma omp parallel
+  {
+    std::vector<ExactSum> mine(K);
+#pragma omp for schedule(static)
+    for (long i = 0; i < count; ++i) {
+      std::array<double, K> s{};
+      add(static_cast<std::size_t>(i), s);
+      for (std::size_t k = 0; k < K; ++k) mine[k].add(s[k]);
+    }
+#pragma omp critical
+    for (std::size_t k = 0; k < K; ++k) total[k].merge(mine[k]);  // exact: any order
+  }
+  w.distribution->sum_exactly(total);
+  std::array<double, K> out{};
+  for (std::size_t k = 0; k < K; ++k) out[k] = total[k].value();
+  return out;
+}
 
 // A phase, boundary or coupling: contributes its work to the ordered stages of a step.
 template <int D>

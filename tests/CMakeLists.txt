@@ -49,7 +49,8 @@ geosph_tests(geosph_unit_tests unit
   test_integrator.cpp test_particle_changes.cpp test_seepage_coupling.cpp test_water_pairs.cpp
   test_density_gradient.cpp test_flow_net.cpp test_phreatic_line.cpp test_embankment.cpp
   test_seepage_failure.cpp test_pair_drag_solve.cpp test_retention.cpp test_richards.cpp
-  test_results.cpp test_periodic.cpp test_rainfall_slope.cpp test_soil_phase.cpp)
+  test_results.cpp test_periodic.cpp test_rainfall_slope.cpp test_soil_phase.cpp
+  test_exact_sum.cpp)
 target_link_libraries(geosph_unit_tests PRIVATE ${VTK_LIBRARIES})  # test_outputs reads a frame back
 # The plugins resolve Config and friends against the test executable.
 set_target_properties(geosph_unit_tests PROPERTIES ENABLE_EXPORTS ON)

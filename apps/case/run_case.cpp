@@ -88,6 +88,14 @@ CaseOutcome run_case(const CaseRequest& rq) {
         "geosph seepage-failure needs a seepage_failure section (the pile, the two reservoirs, "
         "the flume; docs/USER_GUIDE.md, \"Seepage failure\")");
   if (rq.rainfall_slope) require_rainfall_slope(root);
+#ifdef GEOSPH_MPI
+  // Each of these drives runs of its own (a sweep, the app's states): one rank runs them.
+  if (MpiSession::ranks() > 1)
+    for (const char* driver : {"rainfall_slope", "seepage_failure", "strength_reduction"})
+      if (root.has(driver))
+        root.fail(driver, std::string("a ") + driver +
+                              " case runs on one rank (a distributed run is one geosph run)");
+#endif
   if (root.has("rainfall_slope")) {
     for (const char* other : {"seepage_failure", "strength_reduction"})
       if (root.has(other))

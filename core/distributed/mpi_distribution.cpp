@@ -203,6 +203,26 @@ class MpiDistribution final : public Distribution<D> {
     return v;
   }
 
+  void sum_exactly(std::vector<ExactSum>& sums) const override {
+    std::vector<std::int64_t> digits;
+    std::vector<double> nonfinite;
+    for (auto& s : sums) {
+      s.carry();  // every digit below 2^32: the ranks' sum stays far below 2^63
+      digits.insert(digits.end(), s.digits().begin(), s.digits().end());
+      nonfinite.push_back(s.nonfinite());
+    }
+    MPI_Allreduce(MPI_IN_PLACE, digits.data(), static_cast<int>(digits.size()), MPI_INT64_T,
+                  MPI_SUM, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, nonfinite.data(), static_cast<int>(nonfinite.size()), MPI_DOUBLE,
+                  MPI_SUM, MPI_COMM_WORLD);
+    for (std::size_t k = 0; k < sums.size(); ++k) {
+      std::copy_n(digits.begin() + static_cast<long>(k * ExactSum::kDigits), ExactSum::kDigits,
+                  sums[k].digits().begin());
+      sums[k].nonfinite() = nonfinite[k];
+      sums[k].carry();
+    }
+  }
+
   void bounds(const World<D>& w, Vec<D>& lo, Vec<D>& hi) const override {
     local_box(w, lo, hi);
     MPI_Allreduce(MPI_IN_PLACE, lo.data(), D, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
@@ -213,11 +233,6 @@ class MpiDistribution final : public Distribution<D> {
     if (w.periodic.any())
       throw SimulationError(
           "a distributed run does not take periodic axes yet: run this case on one rank");
-    for (const auto& e : w.energy)
-      if (e.kept)
-        throw SimulationError(
-            "a distributed run does not keep an energy record yet (the soil's): run this case "
-            "on one rank");
     const Clock clock(seconds_balance_);
     std::vector<float> weights = neighbour_counts(w);
     strip(w);

@@ -242,6 +242,15 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     return ss / (4.0 * shear) + tr * tr / (18.0 * bulk);
   }
 
+  // The soil's elastic energy on every rank (the serial sum on one process).
+  double elastic_energy(const World<D>& w, const ParticleSet<D>& L) const {
+    if (!w.distribution) return elastic_energy(L);
+    const auto& sigma = L.tensor("stress");
+    const double g = law_->shear_modulus(), k = law_->bulk_modulus();
+    return sums_over_ranks<1>(w, L.owned(), [&](std::size_t i, std::array<double, 1>& s) {
+      s[0] += L.m[i] / L.rho[i] * elastic_density(sigma[i], g, k);
+    })[0];
+  }
   double elastic_energy(const ParticleSet<D>& L) const {
     const auto& sigma = L.tensor("stress");
     double e = 0.0;
@@ -329,10 +338,10 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
           }
         },
         w.kernel);
-    const double before = elastic_energy(L);
+    const double before = elastic_energy(w, L);
     for (std::size_t k = 0; k < flowing_.size(); ++k) sigma[flowing_[k]] = smoothed_[k];
     after_advance(w);  // a fit of states inside the yield surface may still leave it
-    const double after = elastic_energy(L);
+    const double after = elastic_energy(w, L);
     EnergyRecord& e = w.energy_of(layer_);
     e.plastic += before - after;
     e.elastic = after;
@@ -343,9 +352,19 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     EnergyRecord& e = w.energy_of(layer_);
     e = EnergyRecord{};
     e.kept = true;
-    e.elastic = e.elastic_start = elastic_energy(L);
-    e.kinetic_start = kinetic_energy(L);
-    e.potential_start = potential_energy(L, w.gravity);
+    e.elastic = e.elastic_start = elastic_energy(w, L);
+    if (!w.distribution) {
+      e.kinetic_start = kinetic_energy(L);
+      e.potential_start = potential_energy(L, w.gravity);
+      return;
+    }
+    const auto start =
+        sums_over_ranks<2>(w, L.owned(), [&](std::size_t i, std::array<double, 2>& s) {
+          s[0] += 0.5 * L.m[i] * L.v[i].squaredNorm();
+          s[1] -= L.m[i] * w.gravity.dot(L.x[i]);
+        });
+    e.kinetic_start = start[0];
+    e.potential_start = start[1];
   }
 
   // A start the law cannot hold: particles whose stress its correction (the return to the yield
@@ -422,7 +441,7 @@ class SoilPhase final : public Phase<D>, public SolidLayer {
     const auto& sigma_start = L.tensor(previous_name("stress"));
     const double shear = law_->shear_modulus(), bulk = law_->bulk_modulus();
     enum { viscous, artificial, wall, stress, other, elastic, plastic };
-    const auto sum = chunked_sums<7>(L.owned(), [&](std::size_t i, std::array<double, 7>& s) {
+    const auto sum = sums_over_ranks<7>(w, L.owned(), [&](std::size_t i, std::array<double, 7>& s) {
       const Vec<D> mv = L.m[i] * (L.v[i] - 0.5 * velocity_step_ * L.a[i]);
       const SoilPairForces<D>& f = forces_[i];
       s[viscous] += mv.dot(f.viscous);

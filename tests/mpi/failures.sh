@@ -23,9 +23,10 @@ expect() {  # what, exit code wanted, text wanted in the output, command...
 expect "a density that blows up" 1 "rank [01] of 2: run stopped: step .* density" \
   "${mpi[@]}" "$geosph" run cases/dam_break/dam_break.yaml --out "$out/blow" --quiet --threads 1 \
   --set time.end=0.5 --set phases.0.eos.sound_speed=3
-expect "a soil energy record" 1 "does not keep an energy record yet" \
-  "${mpi[@]}" "$geosph" run cases/column_collapse/column_collapse.yaml --out "$out/soil" --quiet \
-  --threads 1 --set time.end=0.01
+expect "held reservoirs (particles added and removed)" 1 "which a distributed run does not do yet" \
+  "${mpi[@]}" "$geosph" run cases/darcy_plug/darcy_plug.yaml --out "$out/plug" --quiet --threads 1
+expect "a strength-reduction sweep" 2 "case runs on one rank" \
+  "${mpi[@]}" "$geosph" run cases/slope_dry/slope_dry.yaml --out "$out/slope" --quiet
 expect "a check on two ranks" 2 "only 'geosph run' runs on several ranks" \
   "${mpi[@]}" "$geosph" check cases/dam_break/dam_break.yaml
 expect "a bad key" 2 "time.cfl" \
