@@ -162,6 +162,11 @@ if(GEOSPH_MPI)
            COMMAND bash tests/mpi/bit_for_bit.sh $<TARGET_FILE:geosph> cases/dam_break/dam_break.yaml
                    0.15 0.25 ${GEOSPH_SERIAL_GEOSPH}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # Repartitioned at every sort (every 25 steps): particles migrate with every field and key.
+  add_test(NAME Mpi.DamBreakRepartitionedAtEverySortKeepsItsProbes
+           COMMAND bash tests/mpi/bit_for_bit.sh $<TARGET_FILE:geosph> cases/dam_break/dam_break.yaml
+                   0.15 0.25 "${GEOSPH_SERIAL_GEOSPH}" --set parallel.imbalance=1
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   add_test(NAME Mpi.ColumnCollapseSameProbesOnOneToThreeRanksAndRestartsOnThree
            COMMAND bash tests/mpi/bit_for_bit.sh $<TARGET_FILE:geosph>
                    cases/column_collapse/column_collapse.yaml 0.1 0.15 "${GEOSPH_SERIAL_GEOSPH}"
@@ -177,6 +182,7 @@ if(GEOSPH_MPI)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(Mpi.SheetPileSameProbesOnOneToThreeRanksAndRestartsOnThree
                        Mpi.DamBreakSameProbesOnOneToThreeRanksAndRestartsOnThree
+                       Mpi.DamBreakRepartitionedAtEverySortKeepsItsProbes
                        Mpi.ColumnCollapseSameProbesOnOneToThreeRanksAndRestartsOnThree
                        Mpi.SubmergedSoilSameProbesOnOneToThreeRanksAndRestartsOnThree
                        Mpi.FailuresStopEveryRankWithOneMessage

@@ -33,7 +33,7 @@ Run bench(const Config& root, int steps, bool count_pairs) {
   auto& sim = cs->sim;
   auto& w = sim.world;
 #ifdef GEOSPH_MPI
-  w.distribution = make_mpi_distribution<D>();
+  w.distribution = make_mpi_distribution<D>(BalanceOptions{cs->imbalance});
 #endif
   const auto t0 = std::chrono::steady_clock::now();
   sim.initialize();

@@ -455,6 +455,11 @@ std::unique_ptr<Case<D>> build_case(const Config& root, const Registries<D>& reg
   cs->options.hdf5 = oc.boolean("hdf5", true);
   oc.done();
 
+  // A distributed run's balance: read by every build, so that one case runs on both.
+  const Config parallel = root.child_or_empty("parallel");
+  cs->imbalance = parallel.number("imbalance", 1.15, Range::closed(1.0, 100.0));
+  parallel.done();
+
   // Phases: one layer each, its physics from the phase registry, its particles from its blocks.
   struct Block {
     Vec<D> lo, hi;

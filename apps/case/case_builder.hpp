@@ -26,6 +26,9 @@ struct Case {
   RunOptions options;
   double memory_estimate = 0.0;    // bytes the run will take (core/run/memory.hpp), from the build
   double planned_particles = 0.0;  // those the blocks and walls make
+  // A distributed run repartitions where the most loaded rank carries more than this times the
+  // mean (parallel.imbalance).
+  double imbalance = 1.15;
 };
 
 struct BuildOptions {

@@ -26,7 +26,7 @@ CaseOutcome run_dim(const Config& root, const CaseRequest& rq) {
   const Registries<D> registries = case_registries<D>(root, builtin_registries<D>());
   auto cs = build_case<D>(root, registries);
 #ifdef GEOSPH_MPI
-  cs->sim.world.distribution = make_mpi_distribution<D>();
+  cs->sim.world.distribution = make_mpi_distribution<D>(BalanceOptions{cs->imbalance});
 #endif
   return run_built_case<D>(*cs, rq);
 }
