@@ -169,6 +169,40 @@ std::vector<double> all_to_all(const std::vector<std::vector<double>>& send,
   return in;
 }
 
+// send[r] to each rank r of `peers` (ascending, and each of them sends here), what came from
+// each after one another: non-blocking point-to-point messages with the neighbouring ranks only.
+// received[k]: the words from peers[k]; known beforehand (a refresh of the same copies) or
+// exchanged first.
+std::vector<double> with_peers(const std::vector<int>& peers,
+                               const std::vector<std::vector<double>>& send,
+                               std::vector<int>& received, bool counts_known) {
+  const int n = static_cast<int>(peers.size());
+  std::vector<MPI_Request> requests(static_cast<std::size_t>(2 * n));
+  if (!counts_known) {
+    received.assign(peers.size(), 0);
+    std::vector<int> sent(peers.size());
+    for (int k = 0; k < n; ++k) {
+      sent[k] = static_cast<int>(send[peers[k]].size());
+      MPI_Irecv(&received[k], 1, MPI_INT, peers[k], 1, MPI_COMM_WORLD, &requests[k]);
+      MPI_Isend(&sent[k], 1, MPI_INT, peers[k], 1, MPI_COMM_WORLD, &requests[n + k]);
+    }
+    MPI_Waitall(2 * n, requests.data(), MPI_STATUSES_IGNORE);
+  }
+  std::size_t total = 0;
+  for (int c : received) total += static_cast<std::size_t>(c);
+  std::vector<double> in(total);
+  std::size_t at = 0;
+  for (int k = 0; k < n; ++k) {
+    MPI_Irecv(in.data() + at, received[k], MPI_DOUBLE, peers[k], 2, MPI_COMM_WORLD, &requests[k]);
+    at += static_cast<std::size_t>(received[k]);
+    const auto& out = send[peers[k]];
+    MPI_Isend(out.data(), static_cast<int>(out.size()), MPI_DOUBLE, peers[k], 2, MPI_COMM_WORLD,
+              &requests[n + k]);
+  }
+  MPI_Waitall(2 * n, requests.data(), MPI_STATUSES_IGNORE);
+  return in;
+}
+
 template <int D>
 class MpiDistribution final : public Distribution<D> {
  public:
@@ -284,7 +318,8 @@ class MpiDistribution final : public Distribution<D> {
     MPI_Allgather(mine.data(), 2 * D, MPI_DOUBLE, boxes.data(), 2 * D, MPI_DOUBLE, MPI_COMM_WORLD);
     const double reach = kernel_support(w.kernel);
     // Only the ranks whose box comes within a support of this one's can need a copy.
-    std::vector<int> near_ranks;
+    std::vector<int>& near_ranks = peers_;
+    near_ranks.clear();
     for (int r = 0; r < ranks_; ++r) {
       const double* box = boxes.data() + 2 * D * r;
       bool near = r != rank_ && box[0] <= box[D];  // not a rank with no particles
@@ -293,6 +328,7 @@ class MpiDistribution final : public Distribution<D> {
       if (near) near_ranks.push_back(r);
     }
     send_.assign(w.layers.size(), std::vector<std::vector<std::size_t>>(ranks_));
+    halo_from_.assign(w.layers.size(), {});
     for (std::size_t l = 0; l < w.layers.size(); ++l) {
       auto& L = w.layers[l];
       for (int r : near_ranks) {
@@ -306,8 +342,9 @@ class MpiDistribution final : public Distribution<D> {
       }
       const std::size_t owned = L.size();
       std::vector<int> counts;
-      const std::vector<double> in = send_rows(L, send_[l], counts, nullptr);
+      const std::vector<double> in = halo_rows(L, send_[l], counts, false);
       const Row<D> row(L);
+      for (int c : counts) halo_from_[l].push_back(static_cast<std::size_t>(c) / row.words);
       const std::size_t n = in.size() / row.words;
       L.resize(owned + n);
       L.halo_count = n;
@@ -320,9 +357,10 @@ class MpiDistribution final : public Distribution<D> {
   void refresh_halos(World<D>& w, std::size_t layer) override {
     const Clock clock(seconds_refresh_);
     auto& L = w.layers[layer];
+    const Row<D> row(L);  // a stage may have added a field since the copies were made
     std::vector<int> counts;
-    const std::vector<double> in = send_rows(L, send_[layer], counts, nullptr);
-    const Row<D> row(L);
+    for (std::size_t n : halo_from_[layer]) counts.push_back(static_cast<int>(n * row.words));
+    const std::vector<double> in = halo_rows(L, send_[layer], counts, true);
     if (in.size() != row.words * L.halo_count)
       throw std::logic_error("halo refresh of layer '" + L.name() + "': the copies changed");
     Row<D>::unpack(L, L.owned(), L.halo_count, row.words, in.data(), nullptr);
@@ -439,6 +477,16 @@ class MpiDistribution final : public Distribution<D> {
       L.remove(drop);
       for (std::size_t i = from; i < to; ++i) keys_[l].push_back(i);
     }
+  }
+
+  // Rows of the particles `which[r]` to each neighbouring rank r; what they sent, in rank order.
+  std::vector<double> halo_rows(const ParticleSet<D>& L,
+                                const std::vector<std::vector<std::size_t>>& which,
+                                std::vector<int>& counts, bool counts_known) const {
+    const Row<D> row(L);
+    std::vector<std::vector<double>> send(ranks_);
+    for (int r : peers_) Row<D>::pack(L, which[r], row.words, nullptr, send[r]);
+    return with_peers(peers_, send, counts, counts_known);
   }
 
   // Rows of the particles `which[r]` to each rank r; what the others sent, in rank order.
@@ -560,6 +608,8 @@ class MpiDistribution final : public Distribution<D> {
   bool first_ = true;
   std::vector<std::vector<std::uint64_t>> keys_;  // by layer: each owned particle's order key
   std::vector<std::vector<std::vector<std::size_t>>> send_;  // by layer, by rank: halo sources
+  std::vector<int> peers_;                           // the ranks whose boxes come within a support
+  std::vector<std::vector<std::size_t>> halo_from_;  // by layer: the copies each peer sends
   // What Zoltan's callbacks read during one partition.
   World<D>* world_ = nullptr;
   const std::vector<float>* weights_ = nullptr;

@@ -189,6 +189,10 @@ class SeepageCoupling final : public Component<D> {
     auto& S = w.layers[soil_];
     water_drag_.resize(Wt.owned());
     const bool pairs = p_.momentum_conserving;
+    if (pairs && w.distribution)
+      throw std::runtime_error(
+          "the momentum-conserving drag solves over every particle at once, which a distributed "
+          "run does not do yet: use implicit_drag: frozen_partner or run on one rank");
     if (pairs) {
       pairs_.partners.resize(Wt.owned());
       extend_.resize(Wt.owned());
@@ -230,6 +234,10 @@ class SeepageCoupling final : public Component<D> {
   // place (its equation of state's pressure is then 0), its capillary pressure is the law's
   // -gamma_w h(S_e), its drag takes S^2 / k_r and Bishop's chi is kept for the soil.
   void saturation(World<D>& w) {
+    if (w.distribution)
+      throw std::runtime_error(
+          "an unsaturated pore water's saturation, drag factor and chi are kept for the owned "
+          "particles only, which a distributed run does not refresh yet: run on one rank");
     auto& Wt = w.layers[water_];
     auto& porosity = Wt.scalar(kPorosity);
     auto& sat = Wt.scalar(kSaturation);

@@ -25,6 +25,10 @@ expect "a density that blows up" 1 "rank [01] of 2: run stopped: step .* density
   --set time.end=0.5 --set phases.0.eos.sound_speed=3
 expect "held reservoirs (particles added and removed)" 1 "which a distributed run does not do yet" \
   "${mpi[@]}" "$geosph" run cases/darcy_plug/darcy_plug.yaml --out "$out/plug" --quiet --threads 1
+expect "the momentum-conserving drag" 1 "momentum-conserving drag solves over every particle" \
+  "${mpi[@]}" "$geosph" run cases/submerged_soil/submerged_soil.yaml --out "$out/drag" --quiet \
+  --threads 1 --set particles.dx=0.02 --set time.end=0.01 \
+  --set couplings.0.implicit_drag=momentum_conserving
 expect "a strength-reduction sweep" 2 "case runs on one rank" \
   "${mpi[@]}" "$geosph" run cases/slope_dry/slope_dry.yaml --out "$out/slope" --quiet
 expect "a check on two ranks" 2 "only 'geosph run' runs on several ranks" \
