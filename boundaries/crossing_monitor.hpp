@@ -40,7 +40,7 @@ class CrossingMonitor final : public Component<2> {
           ++count;
           break;
         }
-    crossings_ += count;
+    crossings_ += static_cast<long>(w.sum_over_ranks(static_cast<double>(count)));  // every rank's
   }
 
   void save_state(StateMap& s) const override {

@@ -43,6 +43,8 @@ struct World {
 
   // The largest of every rank's v (v itself in a serial run): time-step limits.
   double max_over_ranks(double v) const { return distribution ? distribution->max(v) : v; }
+  // The sum of every rank's v: exact for counts.
+  double sum_over_ranks(double v) const { return distribution ? distribution->sum(v) : v; }
 
   EnergyRecord& energy_of(std::size_t layer) {
     if (energy.size() <= layer) energy.resize(layer + 1);

@@ -39,7 +39,14 @@ if [ -n "$serial" ]; then
     status=1
   fi
 fi
+# summary.json's results (named results and counters, e.g. particles through a pile) alike too.
+results() {
+  /usr/bin/python3 -c 'import json, sys; print(json.dumps(json.load(open(sys.argv[1]))["results"], sort_keys=True))' "$1"
+}
 for run in np2 np3; do
+  if [ "$(results "$out/np1/summary.json")" != "$(results "$out/$run/summary.json")" ]; then
+    echo "$run: summary.json's results DIFFER from 1 rank's"; status=1
+  fi
   if cmp -s "$out/np1/probes.csv" "$out/$run/probes.csv"; then
     echo "$run: probes.csv the same as on 1 rank ($(wc -l < "$out/np1/probes.csv") rows)"
   else
